@@ -1,0 +1,148 @@
+//! Kinematics of a diagonal deformation `F = diag(l1, l2)` (SPEC §2; eq:alphatilde, eq:Palpha,
+//! eq:densityratio, eq:Q2D, eq:S2D, eq:Srho, eq:astar, eq:buckledfrac, eq:poisson, app:order).
+//!
+//! Axis 1 is the stretch axis (`z` in uniaxial stretch, the radial axis for the cell); angles are
+//! measured from it. All functions are exact closed forms; the ones that take strains or logarithms
+//! do so to keep full relative precision where stretches are close to 1 or overflow.
+
+use crate::Number;
+use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI};
+
+/// Deformed angle `at` of a fiber at reference angle `a` (eq:alphatilde): `tan at = tan a / k`.
+pub fn deformed_angle(a: f64, k: f64) -> f64 {
+    (a.sin()).atan2(k * a.cos())
+}
+
+/// Deformed orientation density `P(at) = (1/pi) k/(cos^2 at + k^2 sin^2 at)` on `(-pi/2, pi/2]`
+/// (eq:Palpha); normalized to one over that interval.
+///
+/// ```
+/// use fibernet::analytic::kinematics::orientation_density;
+/// let k = 2.0;
+/// approx::assert_relative_eq!(orientation_density(0.0, k), k / std::f64::consts::PI);
+/// approx::assert_relative_eq!(orientation_density(std::f64::consts::FRAC_PI_2, k), 1.0 / (std::f64::consts::PI * k));
+/// ```
+pub fn orientation_density(at: f64, k: f64) -> f64 {
+    let (s, c) = at.sin_cos();
+    k / (PI * (c * c + k * k * s * s))
+}
+
+/// Nematic order `S = (k - 1)/(k + 1)` (eq:S2D), from `ln k` so that it stays exact when `k`
+/// overflows: `S = tanh(ln k / 2)`.
+pub fn order_parameter_from_ln_k<D: Number>(ln_k: D) -> D {
+    (ln_k * 0.5).tanh()
+}
+
+/// Nematic order `S = (k - 1)/(k + 1)` (eq:S2D).
+pub fn order_parameter(k: f64) -> f64 {
+    (k - 1.0) / (k + 1.0)
+}
+
+/// Nematic tensor `Q = (S/2) diag(1, -1)` in the (axis 1, axis 2) frame (eq:Q2D, with axis 1 the
+/// stretch axis; the paper prints it in the (x, z) order).
+pub fn nematic_tensor(k: f64) -> [[f64; 2]; 2] {
+    let s = order_parameter(k);
+    [[0.5 * s, 0.0], [0.0, -0.5 * s]]
+}
+
+/// Orientation tensor `A_ij = <m_i m_j/|m|^2>` over the deformed distribution (app:order):
+/// `A_11 = l1/(l1 + l2)`, `A_22 = l2/(l1 + l2)`, `A_12 = 0`.
+pub fn orientation_tensor(l1: f64, l2: f64) -> [[f64; 2]; 2] {
+    let s = l1 + l2;
+    [[l1 / s, 0.0], [0.0, l2 / s]]
+}
+
+/// Density ratio `rho/rho0 = 1/(l1 l2)` (eq:densityratio), as its logarithm `-ln l1 - ln l2`.
+pub fn ln_density_ratio<D: Number>(ln_l1: D, ln_l2: D) -> D {
+    -ln_l1 - ln_l2
+}
+
+/// Density ratio `rho/rho0 = 1/(l1 l2)` (eq:densityratio).
+pub fn density_ratio(l1: f64, l2: f64) -> f64 {
+    1.0 / (l1 * l2)
+}
+
+/// Crossover angle `a0` (eq:astar) from the strains `e_i = l_i - 1`, for `e1 >= e2`:
+/// `tan^2 a0 = e1 (2 + e1) / (-e2 (2 + e2))`, i.e. `cos^2 a0 = (1 - l2^2)/(l1^2 - l2^2)`, without
+/// cancellation. `pi/2` if every fiber is taut (`e2 >= 0`), `0` if every fiber is buckled
+/// (`e1 <= 0`).
+pub fn crossover_angle<D: Number>(e1: D, e2: D) -> D {
+    crate::numeric::stress::Deformation::from_strains(e1, e2).crossover()
+}
+
+/// Buckled fraction `fb = 1 - 2 a0/pi` (eq:buckledfrac).
+pub fn buckled_fraction<D: Number>(a0: D) -> D {
+    -a0 * FRAC_2_PI + 1.0
+}
+
+/// Poisson ratio `nu = (1 - l2)/(l1 - 1)` (eq:poisson), from the strains: `nu = -e2/e1`.
+pub fn poisson_ratio<D: Number>(e1: D, e2: D) -> D {
+    -e2 / e1
+}
+
+/// Reference angle of the fiber that is deformed into `at` (inverse of [`deformed_angle`]).
+pub fn reference_angle(at: f64, k: f64) -> f64 {
+    let a = (k * at.sin()).atan2(at.cos());
+    if a > FRAC_PI_2 { a - PI } else { a }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn orientation_density_is_normalized_and_transports() {
+        // int P(at) dat over (-pi/2, pi/2] = 1, and P(at) dat = da/pi (eq:Palphatilde).
+        let k = 3.7;
+        let rule = crate::numeric::quadrature::gauss_legendre(64);
+        // Integrate in the reference angle: P(at(a)) dat/da = 1/pi.
+        let h = 1e-6;
+        for &a in &[0.1, 0.7, 1.3] {
+            let dat = (deformed_angle(a + h, k) - deformed_angle(a - h, k)) / (2.0 * h);
+            assert_relative_eq!(orientation_density(deformed_angle(a, k), k) * dat, 1.0 / PI, max_relative = 1e-8);
+        }
+        // Normalization: 2 int_0^{pi/2} P(at) dat = 1 (P is even).
+        let half = FRAC_PI_2 * 0.5;
+        let s: f64 = rule
+            .iter()
+            .map(|&(x, w)| 2.0 * half * w * orientation_density(half * (1.0 + x), 1.3))
+            .sum();
+        assert_relative_eq!(s, 1.0, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn orientation_tensor_matches_q() {
+        let (l1, l2) = (1.3, 0.6);
+        let a = orientation_tensor(l1, l2);
+        let q = nematic_tensor(l1 / l2);
+        assert_relative_eq!(a[0][0] - 0.5, q[0][0], max_relative = 1e-15);
+        assert_relative_eq!(a[1][1] - 0.5, q[1][1], max_relative = 1e-15);
+        assert_relative_eq!(a[0][0] + a[1][1], 1.0);
+    }
+
+    #[test]
+    fn crossover_matches_eq_astar() {
+        let (l1, l2): (f64, f64) = (1.2, 0.7);
+        let a0 = crossover_angle(l1 - 1.0, l2 - 1.0);
+        assert_relative_eq!(a0.cos().powi(2), (1.0 - l2 * l2) / (l1 * l1 - l2 * l2), max_relative = 1e-14);
+        assert_eq!(crossover_angle(0.1, 0.05), FRAC_PI_2);
+        assert_eq!(crossover_angle(-0.1, -0.2), 0.0);
+    }
+
+    #[test]
+    fn order_from_log_agrees() {
+        for &k in &[1.0, 1.5, 10.0, 1e10] {
+            assert_relative_eq!(order_parameter_from_ln_k(f64::ln(k)), order_parameter(k), max_relative = 1e-15);
+        }
+        assert_eq!(order_parameter_from_ln_k(1e5), 1.0);
+    }
+
+    #[test]
+    fn reference_angle_inverts() {
+        let k = 2.5;
+        for &a in &[0.0, 0.3, 1.2, 1.5] {
+            assert_relative_eq!(reference_angle(deformed_angle(a, k), k), a, epsilon = 1e-15);
+        }
+    }
+}

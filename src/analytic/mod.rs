@@ -1,0 +1,12 @@
+//! Closed-form results of the model.
+//!
+//! * [`kinematics`]: SPEC §2 — deformed orientation density, nematic tensor, density ratio,
+//!   crossover angle, buckled fraction, Poisson ratio, orientation tensor (appendix app:order).
+//! * [`small_strain`]: the moment integrals `A(a0)`, `B(a0)`, `C(a0)` (eq:A, eq:B), the small-strain
+//!   Poisson ratio `nu_c` (eq:nu0_transcendental), `E0_zz(eta)` in closed form, the material-linear
+//!   constants (eq:Ctensor, eq:lame, eq:nu0lin, eq:E0lin).
+//! * [`lock`]: limits at the stiffening lock (eq:nuinf and the buckled fraction there).
+
+pub mod kinematics;
+pub mod lock;
+pub mod small_strain;

@@ -1,0 +1,155 @@
+//! A safeguarded Newton–bisection root finder for scalar equations.
+//!
+//! Why not the `roots` crate (see `docs/DEPENDENCIES.md`): its solvers judge convergence with one
+//! absolute tolerance for both `x` and `f`, so for residuals that are small in scale (the uniaxial
+//! residual carries a factor `lx/lz`, the small-strain residuals a factor of the strain) they accept
+//! a bracket end as the root. This solver
+//! * takes Newton steps with an exact derivative (from dual numbers), falling back to bisection
+//!   whenever a step leaves the bracket or does not halve it;
+//! * stops on the *step* in `x`, relative and absolute, never on the size of `f`;
+//! * confirms the root before returning it: `f` changes sign across `[x - h, x + h]` with `h` the
+//!   final tolerance (or `f(x) = 0` exactly), otherwise it reports failure.
+
+use crate::error::FiberError;
+
+/// Stopping tolerances on the step in `x`: stop when `|dx| <= abs + rel |x|`.
+#[derive(Debug, Clone, Copy)]
+pub struct Tolerance {
+    /// Absolute part.
+    pub abs: f64,
+    /// Relative part.
+    pub rel: f64,
+}
+
+impl Default for Tolerance {
+    fn default() -> Self {
+        Self {
+            abs: 1e-300,
+            rel: 4.0 * f64::EPSILON,
+        }
+    }
+}
+
+/// Find a root of `f` in the bracket `[lo, hi]` (with `f(lo)`, `f(hi)` of opposite signs), starting
+/// from `x0`. `f` returns the value and the derivative.
+///
+/// ```
+/// use fibernet::numeric::roots::{newton_bracketed, Tolerance};
+/// // A residual scaled by 1e-30: a solver that stops on small |f| would accept x = 0.
+/// let f = |x: f64| Ok::<_, fibernet::FiberError>((1e-30 * (x * x - 2.0), 2e-30 * x));
+/// let r = newton_bracketed(f, 1.0, 0.0, 2.0, Tolerance::default(), "doc").unwrap();
+/// approx::assert_relative_eq!(r, 2f64.sqrt(), max_relative = 1e-15);
+/// ```
+///
+/// # Errors
+/// [`FiberError::NoConvergence`] if the bracket does not bracket a sign change, if `f` is not
+/// finite, or if no confirmed root is found in 300 steps; errors of `f` are passed on.
+pub fn newton_bracketed<F>(
+    mut f: F,
+    x0: f64,
+    lo: f64,
+    hi: f64,
+    tol: Tolerance,
+    solver: &'static str,
+) -> Result<f64, FiberError>
+where
+    F: FnMut(f64) -> Result<(f64, f64), FiberError>,
+{
+    let fail = |reason: String| FiberError::NoConvergence { solver, reason };
+    let (flo, _) = f(lo)?;
+    let (fhi, _) = f(hi)?;
+    if flo == 0.0 {
+        return Ok(lo);
+    }
+    if fhi == 0.0 {
+        return Ok(hi);
+    }
+    if !(flo.is_finite() && fhi.is_finite()) || flo.signum() == fhi.signum() {
+        return Err(fail(format!(
+            "no sign change on [{lo:e}, {hi:e}]: f = {flo:e}, {fhi:e}"
+        )));
+    }
+    // Orient so that f(a) < 0 < f(b).
+    let (mut a, mut b) = if flo < 0.0 { (lo, hi) } else { (hi, lo) };
+    let mut x = if x0 > lo.min(hi) && x0 < lo.max(hi) { x0 } else { 0.5 * (lo + hi) };
+    let mut width_old = (b - a).abs();
+    for _ in 0..300 {
+        let (fx, dfx) = f(x)?;
+        if !fx.is_finite() {
+            return Err(fail(format!("residual is not finite at x = {x:e}")));
+        }
+        if fx == 0.0 {
+            return Ok(x);
+        }
+        if fx < 0.0 { a = x } else { b = x }
+        let newton = x - fx / dfx;
+        let inside = dfx.is_finite() && dfx != 0.0 && (newton - a) * (newton - b) < 0.0;
+        let width = (b - a).abs();
+        let x_new = if inside && width <= 0.5 * width_old.max(width) * 1.999 {
+            newton
+        } else {
+            0.5 * (a + b)
+        };
+        width_old = width;
+        let step = (x_new - x).abs();
+        let h = tol.abs + tol.rel * x_new.abs();
+        x = x_new;
+        if step <= h || width <= h {
+            return confirm(&mut f, x, h, solver);
+        }
+    }
+    Err(fail("300 steps without convergence".into()))
+}
+
+fn confirm<F>(f: &mut F, x: f64, h: f64, solver: &'static str) -> Result<f64, FiberError>
+where
+    F: FnMut(f64) -> Result<(f64, f64), FiberError>,
+{
+    let (fx, _) = f(x)?;
+    if fx == 0.0 {
+        return Ok(x);
+    }
+    // Widen h by a few ulps so that x +- h are distinct doubles.
+    let h = h.max(4.0 * f64::EPSILON * x.abs()).max(f64::MIN_POSITIVE);
+    for k in 0..4 {
+        let hk = h * 4f64.powi(k);
+        let (fm, _) = f(x - hk)?;
+        let (fp, _) = f(x + hk)?;
+        if fm.signum() != fp.signum() || fm == 0.0 || fp == 0.0 {
+            return Ok(x);
+        }
+    }
+    Err(FiberError::NoConvergence {
+        solver,
+        reason: format!("no sign change of the residual around x = {x:e}"),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_tiny_scaled_root() {
+        let f = |x: f64| Ok((1e-300 * (x - 0.3), 1e-300));
+        let r = newton_bracketed(f, 0.9, 0.0, 1.0, Tolerance::default(), "t").unwrap();
+        assert!((r - 0.3).abs() < 1e-15);
+    }
+
+    #[test]
+    fn survives_bad_derivative() {
+        // Derivative deliberately wrong: must still converge by bisection.
+        let f = |x: f64| Ok((x.powi(3) - 0.001, 1e-9));
+        let r = newton_bracketed(f, 0.5, -1.0, 1.0, Tolerance::default(), "t").unwrap();
+        assert!((r - 0.1).abs() < 1e-15);
+    }
+
+    #[test]
+    fn reports_missing_sign_change() {
+        let f = |x: f64| Ok((x * x + 1.0, 2.0 * x));
+        assert!(matches!(
+            newton_bracketed(f, 0.0, -1.0, 1.0, Tolerance::default(), "t"),
+            Err(FiberError::NoConvergence { .. })
+        ));
+    }
+}

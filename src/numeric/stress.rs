@@ -1,0 +1,548 @@
+//! The network stress of a diagonal deformation (SPEC §3, eq:stress, eq:Sxx, eq:cell_Srr,
+//! eq:cell_Sphph).
+//!
+//! For `F = diag(l1, l2)` and the reference angle `a` measured from axis 1,
+//! `m(a) = (l1 cos a, l2 sin a)`, `e(a) = |m| - 1`, the dimensionless Cauchy stress is
+//!
+//! ```text
+//! Sigma_11 = (2/pi) (l1/l2) I_11,   Sigma_22 = (2/pi) (l2/l1) I_22,
+//! I_11 = int_0^{pi/2} T(e) cos^2 a / |m|^p da,   I_22 = int_0^{pi/2} T(e) sin^2 a / |m|^p da,
+//! ```
+//!
+//! with `p = 1` for the printed (virial) kernel `T m_i m_j / |m|` and `p = 2` for the unit-direction
+//! kernel `T m_i m_j / |m|^2` (SPEC §3). The *reduced integrals* `I_11`, `I_22` are O(1) even
+//! where the prefactors `l1/l2`, `l2/l1` overflow or underflow, so the uniaxial solver works with
+//! them.
+//!
+//! How each piece is computed (see `docs/NUMERICS.md`):
+//! * The integrand has a kink at the crossover angle `a0` (`|m(a0)| = 1`); each side is integrated
+//!   on its own. `tan^2 a0 = E1/(-E2)` with `E_i = e_i (2 + e_i) = l_i^2 - 1`, free of cancellation.
+//! * Strains are carried, not stretches: `|m|^2 - 1 = E1 cos^2 a + E2 sin^2 a` and
+//!   `e = (|m|^2 - 1)/(|m| + 1)` keep full relative precision at strains of `1e-10` (SPEC §5).
+//! * Taut side: Gauss–Legendre on `[0, a0]`. Near the lock the tension has a double pole at
+//!   `a = i atanh(w)`, `w^2 = ((1+eps*)^2 - l1^2)/((1+eps*)^2 - l2^2)`; when that layer is thin the
+//!   substitution `a = c sinh(tau)`, `c = atanh(w)`, makes the integrand smooth on the scale of
+//!   `tau`. The gap `eps* - e = (eps* - e1) + (l1^2 - l2^2) sin^2 a/(l1 + |m|)` is formed without
+//!   cancellation.
+//! * Buckled side, linear branch `T = eta e`: the integrand is `eta (m_i m_j - m_i m_j/|m|)`
+//!   (virial) or `eta (m_i m_j/|m| - m_i m_j/|m|^2)` (unit). When `l2/l1 < 1/2` (strong anisotropy,
+//!   where the layer of width `l2/l1` at `a = pi/2` defeats quadrature) these are integrated in
+//!   closed form with Carlson's `R_F`, `R_D` and elementary functions; for `l2/l1 < 1e-9` (down to
+//!   `l2` below the smallest double, given through `ln l2`) by the logarithmic limit of those
+//!   closed forms, whose neglected terms are `O((l2/l1)^2 ln(l2/l1))`. Otherwise Gauss–Legendre.
+//!
+//! Everything is generic over [`Number`], so the same code yields partial derivatives and tangent
+//! moduli (`Dual64`, `DualSVec64<2>`, nested duals for second derivatives).
+
+use crate::error::FiberError;
+use crate::law::FiberLaw;
+use crate::numeric::quadrature::{carlson_rd, gauss_legendre};
+use crate::Number;
+use num_dual::DualSVec64;
+use std::f64::consts::{FRAC_2_PI, FRAC_PI_2};
+
+/// Which stress integrand to use (INTERFACE.md `--kernel`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Kernel {
+    /// The printed virial form `T m_i m_j / |m|` (eq:stress without its extra `1/pi`): the default.
+    #[default]
+    Virial,
+    /// The unit-direction form `T m_i m_j / |m|^2`, which reproduces the paper's quoted cell
+    /// values (SPEC §3).
+    Unit,
+}
+
+/// Below this ratio `l2/l1` the buckled side uses the closed forms (Carlson).
+const CLOSED_FORM_RATIO: f64 = 0.5;
+/// Below this ratio `l2/l1` the closed forms are replaced by their logarithmic limit.
+const LOG_LIMIT_RATIO: f64 = 1e-9;
+/// Gauss–Legendre order on an unmapped side.
+const N_PLAIN: usize = 24;
+/// A layer is mapped when its scale is below this fraction of the interval.
+const MAP_FRACTION: f64 = 0.25;
+
+/// A diagonal deformation `F = diag(l1, l2)` carried through its strains `e_i = l_i - 1`, with
+/// `ln l2` beside them when `l2` is too small for `1 + e2` to hold its digits.
+#[derive(Debug, Clone, Copy)]
+pub struct Deformation<D> {
+    e1: D,
+    e2: D,
+    l2: D,
+    big_e1: D,
+    big_e2: D,
+    ln_l2: Option<D>,
+}
+
+impl<D: Number> Deformation<D> {
+    /// From the principal strains `e1 = l1 - 1`, `e2 = l2 - 1` (each `> -1`).
+    pub fn from_strains(e1: D, e2: D) -> Self {
+        Self {
+            e1,
+            e2,
+            l2: e2 + 1.0,
+            big_e1: e1 * (e1 + 2.0),
+            big_e2: e2 * (e2 + 2.0),
+            ln_l2: None,
+        }
+    }
+
+    /// From the principal stretches `l1`, `l2`.
+    pub fn from_stretches(l1: D, l2: D) -> Self {
+        Self::from_strains(l1 - 1.0, l2 - 1.0)
+    }
+
+    /// From `e1 = l1 - 1` and `ln l2`: valid for any `ln l2`, including stretches far below the
+    /// smallest positive double (uniaxial stretch near the lock).
+    pub fn from_strain_and_log_stretch(e1: D, ln_l2: D) -> Self {
+        Self {
+            e1,
+            e2: ln_l2.exp_m1(),
+            l2: ln_l2.exp(),
+            big_e1: e1 * (e1 + 2.0),
+            big_e2: (ln_l2 * 2.0).exp_m1(),
+            ln_l2: Some(ln_l2),
+        }
+    }
+
+    /// Strain along axis 1.
+    pub fn e1(&self) -> D {
+        self.e1
+    }
+
+    /// Strain along axis 2.
+    pub fn e2(&self) -> D {
+        self.e2
+    }
+
+    /// `ln l2`, from the stored logarithm or `ln_1p(e2)`.
+    pub fn ln_l2(&self) -> D {
+        self.ln_l2.unwrap_or_else(|| self.e2.ln_1p())
+    }
+
+    /// The crossover angle `a0` from axis 1 at which `|m| = 1` (eq:astar): `tan^2 a0 = E1/(-E2)`.
+    /// `pi/2` when every fiber is taut or the deformation is the identity, `0` when every fiber is
+    /// buckled. Assumes `l1 >= l2`.
+    pub fn crossover(&self) -> D {
+        if self.e1.re() <= 0.0 {
+            if self.e1.re() == 0.0 && self.e2.re() >= 0.0 {
+                return D::from(FRAC_PI_2);
+            }
+            return D::zero();
+        }
+        if self.e2.re() >= 0.0 {
+            return D::from(FRAC_PI_2);
+        }
+        self.big_e1.sqrt().atan2((-self.big_e2).sqrt())
+    }
+
+    fn swapped(&self) -> Self {
+        Self {
+            e1: self.e2,
+            e2: self.e1,
+            l2: self.e1 + 1.0,
+            big_e1: self.big_e2,
+            big_e2: self.big_e1,
+            ln_l2: None,
+        }
+    }
+
+    fn validate<L: FiberLaw>(&self, law: &L) -> Result<(), FiberError> {
+        let (e1, e2) = (self.e1.re(), self.e2.re());
+        if e1.is_nan() || e1.is_infinite() {
+            return Err(FiberError::NotFinite { name: "l1", value: e1 + 1.0 });
+        }
+        if e2.is_nan() || e2.is_infinite() {
+            return Err(FiberError::NotFinite { name: "l2", value: e2 + 1.0 });
+        }
+        if e1 <= -1.0 {
+            return Err(FiberError::NonPositiveStretch { name: "l1", value: e1 + 1.0 });
+        }
+        if e2 <= -1.0 && self.ln_l2.is_none() {
+            return Err(FiberError::NonPositiveStretch { name: "l2", value: e2 + 1.0 });
+        }
+        if let Some(es) = law.lock_strain() {
+            let emax = e1.max(e2);
+            if emax >= es {
+                return Err(FiberError::BeyondLock {
+                    stretch: 1.0 + emax,
+                    lock: 1.0 + es,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The reduced integrals `I_11`, `I_22` of a deformation (module docs).
+#[derive(Debug, Clone, Copy)]
+pub struct ReducedIntegrals<D> {
+    /// `int T cos^2 a / |m|^p da`.
+    pub i11: D,
+    /// `int T sin^2 a / |m|^p da`.
+    pub i22: D,
+}
+
+/// The principal stresses `Sigma_11`, `Sigma_22` (normalized by `rho0 c0`).
+#[derive(Debug, Clone, Copy)]
+pub struct Stress<D> {
+    /// `Sigma_11`.
+    pub s11: D,
+    /// `Sigma_22`.
+    pub s22: D,
+}
+
+/// The reduced integrals `I_11`, `I_22` (module docs) for any law and kernel.
+///
+/// # Errors
+/// [`FiberError::NotFinite`], [`FiberError::NonPositiveStretch`] for bad stretches;
+/// [`FiberError::BeyondLock`] if a principal stretch reaches `1 + eps*`;
+/// [`FiberError::Unsupported`] for the unit kernel with `l2` below `1e-300`.
+pub fn reduced_integrals<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    def: &Deformation<D>,
+) -> Result<ReducedIntegrals<D>, FiberError> {
+    def.validate(law)?;
+    if def.e1.re() < def.e2.re() {
+        let r = reduced_integrals_ordered(law, kernel, &def.swapped())?;
+        return Ok(ReducedIntegrals { i11: r.i22, i22: r.i11 });
+    }
+    reduced_integrals_ordered(law, kernel, def)
+}
+
+/// The stress `Sigma_11`, `Sigma_22` of `F = diag(l1, l2)` (SPEC §3).
+///
+/// ```
+/// use fibernet::{PaperLaw, numeric::stress::{stress, Deformation, Kernel}};
+/// // Material-linear small strain: Sigma = C : eps with C_1111 = 3/8, C_1122 = 1/8 (eq:Ctensor).
+/// let law = PaperLaw::material_linear();
+/// let s = stress(&law, Kernel::Virial, &Deformation::from_strains(1e-8, 0.0)).unwrap();
+/// approx::assert_relative_eq!(s.s11 / 1e-8, 0.375, max_relative = 1e-7);
+/// approx::assert_relative_eq!(s.s22 / 1e-8, 0.125, max_relative = 1e-7);
+/// ```
+///
+/// # Errors
+/// As [`reduced_integrals`].
+pub fn stress<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    def: &Deformation<D>,
+) -> Result<Stress<D>, FiberError> {
+    let r = reduced_integrals(law, kernel, def)?;
+    let l1 = def.e1 + 1.0;
+    let l2 = def.l2;
+    Ok(Stress {
+        s11: r.i11 * l1 / l2 * FRAC_2_PI,
+        s22: r.i22 * l2 / l1 * FRAC_2_PI,
+    })
+}
+
+/// Tangent stiffness `dSigma_i/dl_j` (a 2x2 matrix, row `i`, column `j`) of `F = diag(l1, l2)`, by
+/// dual numbers; `[0][0]` is `C_rr` and `[1][1]` is `C_pp` of eq:tangent_moduli.
+///
+/// # Errors
+/// As [`reduced_integrals`].
+pub fn tangent_stiffness<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    l1: f64,
+    l2: f64,
+) -> Result<[[f64; 2]; 2], FiberError> {
+    type D2 = DualSVec64<2>;
+    let x = D2::from_re(l1 - 1.0).derivative(0);
+    let y = D2::from_re(l2 - 1.0).derivative(1);
+    let s = stress(law, kernel, &Deformation::from_strains(x, y))?;
+    let g = |d: D2| {
+        let v = d.eps.unwrap_generic(nalgebra::Const::<2>, nalgebra::Const::<1>);
+        [v[0], v[1]]
+    };
+    Ok([g(s.s11), g(s.s22)])
+}
+
+/// Network strain energy per reference area, `W = (2/pi) int_0^{pi/2} U(e(a)) da` (SPEC §3), by
+/// Gauss–Legendre on each side of `a0`. Meant for moderate deformations (it is the independent
+/// check `Sigma_11 = (dW/dl1)/l2`, `Sigma_22 = (dW/dl2)/l1` in the tests), not for layers.
+///
+/// # Errors
+/// As [`reduced_integrals`].
+pub fn energy_density<L: FiberLaw, D: Number>(law: &L, def: &Deformation<D>) -> Result<D, FiberError> {
+    def.validate(law)?;
+    let d = if def.e1.re() < def.e2.re() { def.swapped() } else { *def };
+    let a0 = d.crossover();
+    let rule = gauss_legendre(64);
+    let mut w = D::zero();
+    let mut side = |lo: D, hi: D| {
+        let half = (hi - lo) * 0.5;
+        let mid = (hi + lo) * 0.5;
+        for &(x, wt) in rule {
+            let a = mid + half * x;
+            let (s, c) = a.sin_cos();
+            let big = d.big_e1 * c * c + d.big_e2 * s * s;
+            let m = (big + 1.0).sqrt();
+            let e = big / (m + 1.0);
+            w += law.energy(e) * half * wt;
+        }
+    };
+    side(D::zero(), a0);
+    side(a0, D::from(FRAC_PI_2));
+    Ok(w * FRAC_2_PI)
+}
+
+fn reduced_integrals_ordered<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    def: &Deformation<D>,
+) -> Result<ReducedIntegrals<D>, FiberError> {
+    let a0 = def.crossover();
+    let (t11, t22) = taut_side(law, kernel, def, a0);
+    let (b11, b22) = buckled_side(law, kernel, def, a0)?;
+    Ok(ReducedIntegrals {
+        i11: t11 + b11,
+        i22: t22 + b22,
+    })
+}
+
+/// Parameters of an integration variable over `[0, len]` in which a layer of scale `c` at `0` is
+/// resolved by `x = c sinh(tau)`.
+#[derive(Clone, Copy)]
+enum Map {
+    Plain,
+    Sinh(f64),
+}
+
+/// Gauss–Legendre nodes for `x` in `[0, len]` (with `len` a dual number), returned through `f(x,
+/// weight)`; the weight includes the Jacobian of the map.
+fn for_each_node<D: Number>(len: D, map: Map, mut f: impl FnMut(D, D)) {
+    match map {
+        Map::Plain => {
+            let half = len * 0.5;
+            for &(x, w) in gauss_legendre(N_PLAIN) {
+                f(half * (1.0 + x), half * w);
+            }
+        }
+        Map::Sinh(c) => {
+            let tau0 = (len / c).asinh();
+            let n = match tau0.re() {
+                t if t <= 3.0 => 24,
+                t if t <= 6.0 => 32,
+                t if t <= 10.0 => 48,
+                _ => 64,
+            };
+            let half = tau0 * 0.5;
+            for &(x, w) in gauss_legendre(n) {
+                let tau = half * (1.0 + x);
+                let em = tau.exp_m1();
+                let ep = em + 1.0;
+                let sinh = em * (em + 2.0) / ep * 0.5;
+                let cosh = (ep + ep.recip()) * 0.5;
+                f(sinh * c, cosh * c * half * w);
+            }
+        }
+    }
+}
+
+fn taut_side<L: FiberLaw, D: Number>(law: &L, kernel: Kernel, def: &Deformation<D>, a0: D) -> (D, D) {
+    let mut p11 = D::zero();
+    let mut p22 = D::zero();
+    if a0.re() <= 0.0 {
+        return (p11, p22);
+    }
+    let l1 = def.e1 + 1.0;
+    let diff = def.big_e1 - def.big_e2; // l1^2 - l2^2
+    let lock = law.lock_strain();
+    let mut map = Map::Plain;
+    if let Some(es) = lock {
+        let (e1, e2) = (def.e1.re(), def.e2.re());
+        let d = (es - e1) * (2.0 + es + e1);
+        let g = (es - e2) * (2.0 + es + e2);
+        let c = (d / g).sqrt().atanh();
+        if c < MAP_FRACTION * a0.re() {
+            map = Map::Sinh(c);
+        }
+    }
+    let gap0 = lock.map(|es| -def.e1 + es);
+    for_each_node(a0, map, |a, w| {
+        let (s, c) = a.sin_cos();
+        let (s2, c2) = (s * s, c * c);
+        let big = def.big_e1 * c2 + def.big_e2 * s2;
+        let mm = big + 1.0;
+        let m = mm.sqrt();
+        let e = big / (m + 1.0);
+        let t = match gap0 {
+            Some(g0) => law.taut_tension_with_gap(e, g0 + diff * s2 / (l1 + m)),
+            None => law.taut_tension(e),
+        };
+        let f = match kernel {
+            Kernel::Virial => t / m,
+            Kernel::Unit => t / mm,
+        } * w;
+        p11 += f * c2;
+        p22 += f * s2;
+    });
+    (p11, p22)
+}
+
+fn buckled_side<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    def: &Deformation<D>,
+    a0: D,
+) -> Result<(D, D), FiberError> {
+    let b0 = -a0 + FRAC_PI_2;
+    if b0.re() <= 0.0 {
+        return Ok((D::zero(), D::zero()));
+    }
+    let l1 = def.e1 + 1.0;
+    let ratio = def.l2.re() / l1.re();
+    if let Some(eta) = law.buckled_linear_stiffness() {
+        if ratio < CLOSED_FORM_RATIO {
+            return buckled_closed_form(eta, kernel, def, a0, b0, ratio);
+        }
+    }
+    // Quadrature in b = pi/2 - a on [0, b0]; a layer of width ~ atanh(l2/l1) at b = 0.
+    let c = ratio.min(0.999_999).atanh();
+    let map = if c < MAP_FRACTION * b0.re() { Map::Sinh(c) } else { Map::Plain };
+    let mut p11 = D::zero();
+    let mut p22 = D::zero();
+    for_each_node(b0, map, |b, w| {
+        let (sb, cb) = b.sin_cos();
+        let (c2, s2) = (sb * sb, cb * cb); // cos^2 a, sin^2 a
+        let big = def.big_e1 * c2 + def.big_e2 * s2;
+        let mm = big + 1.0;
+        let m = mm.sqrt();
+        let e = big / (m + 1.0);
+        let t = law.buckled_tension(e);
+        let f = match kernel {
+            Kernel::Virial => t / m,
+            Kernel::Unit => t / mm,
+        } * w;
+        p11 += f * c2;
+        p22 += f * s2;
+    });
+    Ok((p11, p22))
+}
+
+/// Closed form of the buckled side for `T = eta e` (module docs; derivation in
+/// `docs/NUMERICS.md`).
+fn buckled_closed_form<D: Number>(
+    eta: f64,
+    kernel: Kernel,
+    def: &Deformation<D>,
+    a0: D,
+    b0: D,
+    ratio: f64,
+) -> Result<(D, D), FiberError> {
+    let l1 = def.e1 + 1.0;
+    let l2 = def.l2;
+    let (s0, c0) = a0.sin_cos();
+    let sc = s0 * c0 * 0.5;
+    let int_s2 = b0 * 0.5 + sc; // int_{a0}^{pi/2} sin^2
+    let int_c2 = b0 * 0.5 - sc; // int_{a0}^{pi/2} cos^2
+    let (js, jc) = if ratio < LOG_LIMIT_RATIO {
+        // int sin^2/|m| ~ [ln(4 tan(b0/2)) - ln(l2/l1) - (1 - cos b0)]/l1, int cos^2/|m| ~ (1 - cos b0)/l1.
+        let ln_r = def.ln_l2() - l1.ln();
+        let one_minus = -s0 + 1.0;
+        let js = ((c0 * 4.0 / (s0 + 1.0)).ln() - ln_r - one_minus) / l1;
+        (js, one_minus / l1)
+    } else {
+        let l1sq = l1 * l1;
+        let l2sq = l2 * l2;
+        let m0sq = l1sq * c0 * c0 + l2sq * s0 * s0;
+        let complete = carlson_rd(D::zero(), l2sq, l1sq);
+        let js = if s0.re() > 0.0 {
+            (complete - s0 * s0 * s0 * carlson_rd(l1sq * c0 * c0, m0sq, l1sq)) * l1sq / 3.0
+        } else {
+            complete * l1sq / 3.0
+        };
+        let jc = l2sq * c0 * c0 * c0 / 3.0 * carlson_rd(l2sq * s0 * s0, m0sq, l2sq);
+        (js, jc)
+    };
+    match kernel {
+        Kernel::Virial => Ok(((int_c2 - jc) * eta, (int_s2 - js) * eta)),
+        Kernel::Unit => {
+            if l2.re() < 1e-300 {
+                return Err(FiberError::Unsupported {
+                    what: "the unit kernel with l2 below 1e-300",
+                });
+            }
+            let l1sq = l1 * l1;
+            let l2sq = l2 * l2;
+            let at = (l1 * c0).atan2(l2 * s0);
+            let den = l1sq - l2sq;
+            let ks = (l1 / l2 * at - b0) / den;
+            let kc = (b0 - l2 / l1 * at) / den;
+            Ok(((jc - kc) * eta, (js - ks) * eta))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::law::{LinearLaw, PaperLaw};
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn isotropic_linear_moduli() {
+        // eq:Ctensor: Sigma_11 = (3/8) e1 + (1/8) e2 at small strain (material-linear).
+        let law = LinearLaw;
+        let (e1, e2) = (2e-9, -0.5e-9);
+        let s = stress(&law, Kernel::Virial, &Deformation::from_strains(e1, e2)).unwrap();
+        assert_relative_eq!(s.s11, 0.375 * e1 + 0.125 * e2, max_relative = 1e-8);
+        assert_relative_eq!(s.s22, 0.125 * e1 + 0.375 * e2, max_relative = 1e-8);
+    }
+
+    #[test]
+    fn swapping_axes_swaps_stresses() {
+        let law = PaperLaw::new(0.05, 0.3).unwrap();
+        let a = stress(&law, Kernel::Virial, &Deformation::from_strains(0.1, -0.2)).unwrap();
+        let b = stress(&law, Kernel::Virial, &Deformation::from_strains(-0.2, 0.1)).unwrap();
+        assert_relative_eq!(a.s11, b.s22, max_relative = 1e-14);
+        assert_relative_eq!(a.s22, b.s11, max_relative = 1e-14);
+    }
+
+    #[test]
+    fn closed_form_and_quadrature_agree_at_the_switch() {
+        // Just above and below l2/l1 = 1/2 the two buckled-side methods must agree.
+        let law = PaperLaw::new(0.3, 1.0).unwrap();
+        for kernel in [Kernel::Virial, Kernel::Unit] {
+            let e1 = 0.2;
+            let l2a = 0.5 * 1.2 * (1.0 + 1e-12);
+            let l2b = 0.5 * 1.2 * (1.0 - 1e-12);
+            let a = reduced_integrals(&law, kernel, &Deformation::from_strains(e1, l2a - 1.0)).unwrap();
+            let b = reduced_integrals(&law, kernel, &Deformation::from_strains(e1, l2b - 1.0)).unwrap();
+            assert_relative_eq!(a.i11, b.i11, max_relative = 1e-11);
+            assert_relative_eq!(a.i22, b.i22, max_relative = 1e-11);
+        }
+    }
+
+    #[test]
+    fn log_limit_joins_closed_form() {
+        let law = PaperLaw::new(0.05, 0.3).unwrap();
+        let e1 = 0.25;
+        let x_hi = (1.25f64 * 1.0000001e-9).ln();
+        let x_lo = (1.25f64 * 0.9999999e-9).ln();
+        let a = reduced_integrals(&law, Kernel::Virial, &Deformation::from_strain_and_log_stretch(e1, x_hi)).unwrap();
+        let b = reduced_integrals(&law, Kernel::Virial, &Deformation::from_strain_and_log_stretch(e1, x_lo)).unwrap();
+        // The two differ by the true change over the interval, ~1e-7 relative of the log term.
+        assert_relative_eq!(a.i22, b.i22, max_relative = 1e-7);
+        assert_relative_eq!(a.i11, b.i11, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn rejects_lock_and_bad_stretches() {
+        let law = PaperLaw::new(0.05, 0.3).unwrap();
+        assert!(matches!(
+            stress(&law, Kernel::Virial, &Deformation::from_strains(0.3, -0.1)),
+            Err(FiberError::BeyondLock { .. })
+        ));
+        assert!(matches!(
+            stress(&law, Kernel::Virial, &Deformation::from_strains(0.1, -1.0)),
+            Err(FiberError::NonPositiveStretch { .. })
+        ));
+        assert!(matches!(
+            stress(&law, Kernel::Virial, &Deformation::from_strains(f64::NAN, -0.1)),
+            Err(FiberError::NotFinite { .. })
+        ));
+    }
+}

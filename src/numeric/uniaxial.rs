@@ -1,0 +1,293 @@
+//! Uniaxial stretch (SPEC §4; eq:zerosigmaxx, eq:poisson, eq:Ezz, eq:densityratio, eq:S2D).
+//!
+//! Given the axial stretch `lz = 1 + e1` the lateral stretch `lx` solves `Sigma_xx(lz, lx) = 0`.
+//! Since `Sigma_xx = (2/pi)(lx/lz) I_22` and `lx` falls far below the smallest double near the lock,
+//! the unknown is `x = ln lx` and the residual is the O(1) reduced integral `I_22(e1, x)` (never
+//! `Sigma_xx`, whose factor `lx/lz` would let a root finder accept a bracket end). The root is
+//! found by the safeguarded Newton of [`crate::numeric::roots`] with `dI_22/dx` from a dual number,
+//! bracketed between `x = 0` (where every fiber is taut, `I_22 > 0`) and a point found below the
+//! start, and confirmed by a sign change.
+//!
+//! Starts: the small-strain asymptote `lx = 1 - nu_c e1`; near the lock the leading balance
+//! `ln k ~ pi eps*^3 / (sqrt 2 eta (1+eps*)^(3/2)) delta^(-1/2)`, `delta = 1 + eps* - lz`
+//! (`docs/NUMERICS.md`); along a sweep, the previous point plus the AD tangent `dx/de1` times the
+//! step.
+//!
+//! The tangent modulus `dSigma_zz/dlz` on the path is by implicit differentiation:
+//! `dx/de1 = -(dI_22/de1)/(dI_22/dx)` with both partials from one `DualSVec64<2>` evaluation.
+
+use crate::asymptotic::small_strain::ln_lateral_start;
+use crate::error::FiberError;
+use crate::law::FiberLaw;
+use crate::numeric::roots::{newton_bracketed, Tolerance};
+use crate::numeric::stress::{reduced_integrals, Deformation, Kernel};
+use num_dual::{Dual64, DualSVec64};
+use std::f64::consts::{FRAC_2_PI, PI};
+
+/// How the axial stretch is given.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum UniaxialInput {
+    /// `lz` itself, `1 < lz < 1 + eps*`.
+    Stretch(f64),
+    /// The reduced stretch `X = (lz - 1)/eps*` in `(0, 1)` (needs a finite `eps*`).
+    Reduced(f64),
+    /// The axial strain `e1 = lz - 1 > 0`.
+    Strain(f64),
+}
+
+/// The equilibrium state at one axial stretch. Quantities that can overflow or underflow a double
+/// near the lock have their logarithm beside them; the plain value is then `inf` or `0`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UniaxialPoint {
+    /// Axial stretch `lz`.
+    pub stretch: f64,
+    /// Axial strain `lz - 1`, carried exactly.
+    pub strain: f64,
+    /// Reduced stretch `(lz - 1)/eps*` (NaN-free: `None` without a lock).
+    pub reduced: Option<f64>,
+    /// Lateral stretch `lx` (`0` where it underflows).
+    pub lambda_x: f64,
+    /// `ln lx`.
+    pub ln_lambda_x: f64,
+    /// Anisotropy `k = lz/lx` (`inf` where it overflows).
+    pub k: f64,
+    /// `ln k`.
+    pub ln_k: f64,
+    /// Poisson ratio `nu = (1 - lx)/(lz - 1)` (eq:poisson).
+    pub nu: f64,
+    /// Nematic order `S = (k-1)/(k+1)` (eq:S2D).
+    pub s: f64,
+    /// Density ratio `rho/rho0 = 1/(lz lx)` (eq:densityratio; `inf` where it overflows).
+    pub rho: f64,
+    /// `ln(rho/rho0)`.
+    pub ln_rho: f64,
+    /// Buckled fraction `1 - 2 a0/pi` (eq:buckledfrac).
+    pub fb: f64,
+    /// Crossover angle `a0` (eq:astar).
+    pub alpha0: f64,
+    /// Axial stress `Sigma_zz` (`inf` where it overflows).
+    pub sigma_zz: f64,
+    /// `ln Sigma_zz`.
+    pub ln_sigma_zz: f64,
+    /// Secant modulus `E_zz = Sigma_zz/(lz - 1)` (eq:Ezz).
+    pub e_zz: f64,
+    /// Tangent modulus `dSigma_zz/dlz` along the equilibrium path.
+    pub e_tangent: f64,
+    /// `ln(dSigma_zz/dlz)`.
+    pub ln_e_tangent: f64,
+    /// Path derivative `d ln lx / d lz` (the continuation predictor).
+    pub dln_lambda_x: f64,
+}
+
+fn resolve<L: FiberLaw>(law: &L, input: UniaxialInput) -> Result<(f64, Option<f64>), FiberError> {
+    let lock = law.lock_strain();
+    let upper = 1.0 + lock.unwrap_or(f64::INFINITY);
+    match input {
+        UniaxialInput::Reduced(x) => {
+            let es = lock.ok_or(FiberError::ReducedOutOfRange { reduced: x })?;
+            if x.is_nan() || x <= 0.0 || x >= 1.0 {
+                return Err(FiberError::ReducedOutOfRange { reduced: x });
+            }
+            Ok((es * x, Some(x)))
+        }
+        UniaxialInput::Stretch(l) => {
+            if l.is_nan() || l <= 1.0 || l >= upper || l.is_infinite() {
+                return Err(FiberError::StretchOutOfRange { stretch: l, upper });
+            }
+            Ok((l - 1.0, lock.map(|es| (l - 1.0) / es)))
+        }
+        UniaxialInput::Strain(e) => {
+            if e.is_nan() || e <= 0.0 || e + 1.0 >= upper || e.is_infinite() {
+                return Err(FiberError::StretchOutOfRange { stretch: 1.0 + e, upper });
+            }
+            Ok((e, lock.map(|es| e / es)))
+        }
+    }
+}
+
+/// Leading near-lock estimate of `ln lx` (module docs), with `eta_eff` the stiffness ratio.
+fn ln_lateral_near_lock(eps_star: f64, eta: f64, e1: f64) -> f64 {
+    let delta = eps_star - e1;
+    let big_l = 1.0 + eps_star;
+    -PI * eps_star.powi(3) / (std::f64::consts::SQRT_2 * eta * big_l.powf(1.5)) / delta.sqrt()
+}
+
+/// Solve one uniaxial point.
+///
+/// ```
+/// use fibernet::{PaperLaw, Kernel, numeric::uniaxial::{solve_uniaxial, UniaxialInput}};
+/// let law = PaperLaw::new(0.05, 0.3).unwrap();
+/// let p = solve_uniaxial(&law, Kernel::Virial, UniaxialInput::Reduced(0.9)).unwrap();
+/// assert!((p.lambda_x - 0.1025).abs() < 1e-4); // SPEC §4
+/// ```
+///
+/// # Errors
+/// [`FiberError::ReducedOutOfRange`], [`FiberError::StretchOutOfRange`] for a stretch outside
+/// `(1, 1 + eps*)`; [`FiberError::NoConvergence`] if the root cannot be confirmed.
+pub fn solve_uniaxial<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    input: UniaxialInput,
+) -> Result<UniaxialPoint, FiberError> {
+    let (e1, reduced) = resolve(law, input)?;
+    let start = match ln_lateral_start(law, e1)? {
+        Some(x) => x,
+        None => match law.lock_strain() {
+            Some(es) => {
+                let eta = crate::asymptotic::small_strain::effective_eta(law);
+                ln_lateral_near_lock(es, eta, e1).min(-0.5)
+            }
+            None => -0.5 * e1.ln_1p() - 0.5,
+        },
+    };
+    solve_from(law, kernel, e1, reduced, start)
+}
+
+/// Solve one uniaxial point at axial strain `e1` from the start `x0` for `ln lx`.
+fn solve_from<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    e1: f64,
+    reduced: Option<f64>,
+    x0: f64,
+) -> Result<UniaxialPoint, FiberError> {
+    let residual = |x: f64| -> Result<(f64, f64), FiberError> {
+        let xd = Dual64::from_re(x).derivative();
+        let def = Deformation::from_strain_and_log_stretch(Dual64::from(e1), xd);
+        let r = reduced_integrals(law, kernel, &def)?;
+        Ok((r.i22.re, r.i22.eps))
+    };
+    let x0 = x0.min(-f64::MIN_POSITIVE);
+    let (f0, _) = residual(x0)?;
+    let (lo, hi) = if f0 < 0.0 {
+        // Search upward for a positive residual; x = 0 always is (every fiber taut).
+        let mut d = (0.25 * x0.abs()).max(1e-300);
+        let mut hi = x0 + d;
+        while hi < 0.0 && residual(hi)?.0 < 0.0 {
+            d *= 4.0;
+            hi = x0 + d;
+        }
+        (x0, hi.min(0.0))
+    } else {
+        let mut d = (0.25 * x0.abs()).max(1e-3 * e1).max(1e-300);
+        let mut lo = x0 - d;
+        while residual(lo)?.0 >= 0.0 {
+            d *= 4.0;
+            lo = x0 - d;
+            if lo < -1e200 {
+                return Err(FiberError::NoConvergence {
+                    solver: "uniaxial",
+                    reason: "no lateral stretch makes the lateral stress vanish".into(),
+                });
+            }
+        }
+        (lo, x0)
+    };
+    let x = newton_bracketed(residual, x0, lo, hi, Tolerance::default(), "uniaxial")?;
+    assemble(law, kernel, e1, reduced, x)
+}
+
+fn assemble<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    e1: f64,
+    reduced: Option<f64>,
+    x: f64,
+) -> Result<UniaxialPoint, FiberError> {
+    type D2 = DualSVec64<2>;
+    let ed = D2::from_re(e1).derivative(0);
+    let xd = D2::from_re(x).derivative(1);
+    let def = Deformation::from_strain_and_log_stretch(ed, xd);
+    let r = reduced_integrals(law, kernel, &def)?;
+    let grad = |d: D2| {
+        let v = d.eps.unwrap_generic(nalgebra::Const::<2>, nalgebra::Const::<1>);
+        (v[0], v[1])
+    };
+    let (g22_e, g22_x) = grad(r.i22);
+    let (g11_e, g11_x) = grad(r.i11);
+    let i11 = r.i11.re;
+    let dx_de = -g22_e / g22_x;
+    let ln_lz = e1.ln_1p();
+    let ln_sigma = FRAC_2_PI.ln() + ln_lz - x + i11.ln();
+    let dln_sigma = 1.0 / (1.0 + e1) - dx_de + (g11_e + g11_x * dx_de) / i11;
+    let sigma = ln_sigma.exp();
+    let ln_k = ln_lz - x;
+    let a0 = Deformation::from_strain_and_log_stretch(e1, x).crossover();
+    let ln_e_tangent = ln_sigma + dln_sigma.ln();
+    let _ = law;
+    Ok(UniaxialPoint {
+        stretch: 1.0 + e1,
+        strain: e1,
+        reduced,
+        lambda_x: x.exp(),
+        ln_lambda_x: x,
+        k: ln_k.exp(),
+        ln_k,
+        nu: -x.exp_m1() / e1,
+        s: (0.5 * ln_k).tanh(),
+        rho: (-ln_lz - x).exp(),
+        ln_rho: -ln_lz - x,
+        fb: 1.0 - FRAC_2_PI * a0,
+        alpha0: a0,
+        sigma_zz: sigma,
+        ln_sigma_zz: ln_sigma,
+        e_zz: (ln_sigma - e1.ln()).exp(),
+        e_tangent: sigma * dln_sigma,
+        ln_e_tangent,
+        dln_lambda_x: dx_de,
+    })
+}
+
+/// Reduced stretches of an `n`-point sweep over `(0, 1)`, denser near both ends:
+/// `X_i = sin^2(pi (i - 1/2) / (2 n))`, `i = 1..n`.
+pub fn sweep_points(n: usize) -> Vec<f64> {
+    (1..=n)
+        .map(|i| {
+            let t = (std::f64::consts::FRAC_PI_2 * (i as f64 - 0.5) / n as f64).sin();
+            t * t
+        })
+        .collect()
+}
+
+/// A sweep of `n` points of the axial strain `e1 = scale X_i` (module docs; `scale = eps*` gives
+/// the reduced stretches `X_i`). The first point starts from the small-strain asymptote, each next
+/// one from the previous point and the AD tangent.
+///
+/// # Errors
+/// [`FiberError::OutOfRange`] for `n = 0` or a scale that is not positive and finite, or that
+/// reaches the lock; errors of the point solves are passed on.
+pub fn sweep_uniaxial<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    n: usize,
+    scale: f64,
+) -> Result<Vec<UniaxialPoint>, FiberError> {
+    if n == 0 {
+        return Err(FiberError::OutOfRange { name: "sweep", range: "1..", value: 0.0 });
+    }
+    if !(scale.is_finite() && scale > 0.0) || law.lock_strain().is_some_and(|es| scale > es) {
+        return Err(FiberError::OutOfRange {
+            name: "strain scale",
+            range: "(0, eps*]",
+            value: scale,
+        });
+    }
+    let lock = law.lock_strain();
+    let mut out: Vec<UniaxialPoint> = Vec::with_capacity(n);
+    for xr in sweep_points(n) {
+        let e1 = scale * xr;
+        let reduced = lock.map(|es| e1 / es);
+        let p = match out.last() {
+            Some(prev) => {
+                let x0 = prev.ln_lambda_x + prev.dln_lambda_x * (e1 - prev.strain);
+                solve_from(law, kernel, e1, reduced, x0)?
+            }
+            None => {
+                let input = UniaxialInput::Strain(e1);
+                solve_uniaxial(law, kernel, input)?
+            }
+        };
+        out.push(p);
+    }
+    Ok(out)
+}
