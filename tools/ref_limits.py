@@ -598,7 +598,7 @@ def compose(nu_c):
 
 def identify_rational(x, maxden=10 ** 8):
     fr = Fraction(mp.nstr(x, 60)).limit_denominator(maxden)
-    return fr, digits(x, mp.mpf(fr.numerator) / fr.denominator)
+    return fr, digits(x, mp.mpf(fr.numerator) / fr.denominator, SERIES_FLOOR)
 
 
 def part4(nu_c_of, e0_of):

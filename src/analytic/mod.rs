@@ -5,8 +5,12 @@
 //! * [`small_strain`]: the moment integrals `A(a0)`, `B(a0)`, `C(a0)` (eq:A, eq:B), the small-strain
 //!   Poisson ratio `nu_c` (eq:nu0_transcendental), `E0_zz(eta)` in closed form, the material-linear
 //!   constants (eq:Ctensor, eq:lame, eq:nu0lin, eq:E0lin).
+//! * [`far_field`]: the far-field exponent `n(eta)` of the cell (eq:ff_beta) and the decay laws.
+//! * [`limits`]: every limit of one law at once (`fibernet limits`).
 //! * [`lock`]: limits at the stiffening lock (eq:nuinf and the buckled fraction there).
 
+pub mod far_field;
 pub mod kinematics;
+pub mod limits;
 pub mod lock;
 pub mod small_strain;

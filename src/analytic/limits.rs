@@ -1,0 +1,62 @@
+//! All closed-form limits of one law in one struct (what `fibernet limits` prints).
+
+use crate::analytic::{far_field, lock, small_strain};
+use crate::error::FiberError;
+use crate::law::PaperLaw;
+
+/// The closed-form and asymptotic limits of a [`PaperLaw`] (INTERFACE.md `limits`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limits {
+    /// Small-strain Poisson ratio `nu_c` (eq:nu0_transcendental).
+    pub nu_c: f64,
+    /// Small-strain crossover angle, `nu_c = cot^2 alpha0_c`.
+    pub alpha0_c: f64,
+    /// Small-strain modulus `E0_zz`.
+    pub e0_zz: f64,
+    /// Small-strain buckled fraction `1 - 2 alpha0_c/pi`.
+    pub fb_small: f64,
+    /// Density slope `nu_c - 1` (eq:rho_small).
+    pub rho_slope: f64,
+    /// Far-field exponent `n` (eq:ff_beta).
+    pub n: f64,
+    /// Far-field crossover angle `atan(sqrt n)`.
+    pub alpha0_far: f64,
+    /// Far-field buckled fraction.
+    pub fb_far: f64,
+    /// `1/eps*` (eq:nuinf), with a finite `eps*`.
+    pub nu_lock: Option<f64>,
+    /// Buckled fraction at the lock, with a finite `eps*`.
+    pub fb_lock: Option<f64>,
+}
+
+/// Evaluate every limit of `law`.
+///
+/// ```
+/// let l = fibernet::analytic::limits::limits(&fibernet::PaperLaw::new(1.0, 0.3).unwrap()).unwrap();
+/// approx::assert_relative_eq!(l.nu_c, 1.0 / 3.0, max_relative = 1e-15);
+/// approx::assert_relative_eq!(l.n, 1.0, max_relative = 1e-15);
+/// approx::assert_relative_eq!(l.nu_lock.unwrap(), 1.0 / 0.3, max_relative = 1e-15);
+/// ```
+///
+/// # Errors
+/// Only if a solve fails (it does not for valid laws).
+pub fn limits(law: &PaperLaw) -> Result<Limits, FiberError> {
+    let eta = law.eta();
+    let alpha0_c = small_strain::alpha0_c(eta)?;
+    let nu_c = small_strain::nu_c(eta)?;
+    let alpha0_far = far_field::alpha0_far(eta)?;
+    let es = law.eps_star();
+    let finite = es.is_finite();
+    Ok(Limits {
+        nu_c,
+        alpha0_c,
+        e0_zz: small_strain::e0_zz(eta)?,
+        fb_small: 1.0 - std::f64::consts::FRAC_2_PI * alpha0_c,
+        rho_slope: nu_c - 1.0,
+        n: alpha0_far.tan().powi(2),
+        alpha0_far,
+        fb_far: 1.0 - std::f64::consts::FRAC_2_PI * alpha0_far,
+        nu_lock: if finite { Some(lock::nu_lock(es)?) } else { None },
+        fb_lock: if finite { Some(lock::fb_lock(es)?) } else { None },
+    })
+}

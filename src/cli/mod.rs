@@ -1,0 +1,272 @@
+//! Argument parsing (clap) and dispatch. Errors become one line on stderr and exit code 2.
+
+mod output;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use fibernet::analytic::limits::limits;
+use fibernet::numeric::uniaxial::{solve_uniaxial, sweep_uniaxial, UniaxialInput};
+use fibernet::{FiberError, Kernel, PaperLaw};
+use output::{Format, Record};
+
+/// Affine statistical fiber-network model: limits, uniaxial stretch, contracting cell.
+#[derive(Parser, Debug)]
+#[command(name = "fibernet", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Closed-form and asymptotic limits of one law.
+    Limits {
+        #[command(flatten)]
+        law: LawArgs,
+        /// Print one JSON document.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Uniaxial stretch with traction-free sides: one point or a sweep.
+    Uniaxial(UniaxialArgs),
+}
+
+#[derive(Args, Debug, Clone)]
+struct LawArgs {
+    /// Buckling stiffness ratio eta, in (0, 1].
+    #[arg(long, value_parser = parse_eta)]
+    eta: Option<f64>,
+    /// Limiting fiber strain eps*, > 0, or inf (no stiffening).
+    #[arg(long = "eps-star", value_parser = parse_eps_star, default_value = "inf")]
+    eps_star: f64,
+    /// Fiber law: paper (buckling + stiffening) or linear (eta = 1, eps* = inf).
+    #[arg(long, value_enum, default_value_t = LawName::Paper)]
+    law: LawName,
+    /// Stress integrand: virial (T m m/|m|) or unit (T m m/|m|^2).
+    #[arg(long, value_enum, default_value_t = KernelName::Virial)]
+    kernel: KernelName,
+}
+
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq)]
+enum LawName {
+    Paper,
+    Linear,
+}
+
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq)]
+enum KernelName {
+    Virial,
+    Unit,
+}
+
+#[derive(Args, Debug)]
+#[command(group(clap::ArgGroup::new("point").required(true).args(["stretch", "reduced", "sweep"])))]
+struct UniaxialArgs {
+    #[command(flatten)]
+    law: LawArgs,
+    /// Axial stretch lz, in (1, 1 + eps*).
+    #[arg(long, value_parser = parse_stretch)]
+    stretch: Option<f64>,
+    /// Reduced stretch (lz - 1)/eps*, in (0, 1); needs a finite eps*.
+    #[arg(long, value_parser = parse_unit_open)]
+    reduced: Option<f64>,
+    /// Sweep of N points of (lz - 1)/eps* over (0, 1), denser near both ends.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=10_000_000))]
+    sweep: Option<u32>,
+    /// Strain scale of a sweep for a law without a lock (lz - 1 = scale X); default eps*.
+    #[arg(long = "max-strain", value_parser = parse_positive)]
+    max_strain: Option<f64>,
+    /// Output format.
+    #[arg(long, value_enum)]
+    format: Option<Format>,
+    /// Print one JSON document (same as --format json).
+    #[arg(long)]
+    json: bool,
+}
+
+fn parse_f64(s: &str) -> Result<f64, String> {
+    s.trim()
+        .parse::<f64>()
+        .map_err(|_| format!("'{s}' is not a number"))
+}
+
+fn parse_eta(s: &str) -> Result<f64, String> {
+    let v = parse_f64(s)?;
+    if v.is_nan() || v <= 0.0 || v > 1.0 {
+        return Err("must be a number in (0, 1]".into());
+    }
+    Ok(v)
+}
+
+fn parse_eps_star(s: &str) -> Result<f64, String> {
+    let v = parse_f64(s)?;
+    if v.is_nan() || v <= 0.0 {
+        return Err("must be a number > 0, or inf".into());
+    }
+    Ok(v)
+}
+
+fn parse_stretch(s: &str) -> Result<f64, String> {
+    let v = parse_f64(s)?;
+    if !v.is_finite() || v <= 1.0 {
+        return Err("must be a finite number in (1, 1 + eps*)".into());
+    }
+    Ok(v)
+}
+
+fn parse_unit_open(s: &str) -> Result<f64, String> {
+    let v = parse_f64(s)?;
+    if v.is_nan() || v <= 0.0 || v >= 1.0 {
+        return Err("must be a number in (0, 1)".into());
+    }
+    Ok(v)
+}
+
+fn parse_positive(s: &str) -> Result<f64, String> {
+    let v = parse_f64(s)?;
+    if !v.is_finite() || v <= 0.0 {
+        return Err("must be a finite number > 0".into());
+    }
+    Ok(v)
+}
+
+/// A one-line error for the user.
+struct UserError(String);
+
+impl From<FiberError> for UserError {
+    fn from(e: FiberError) -> Self {
+        UserError(e.to_string())
+    }
+}
+
+impl LawArgs {
+    fn law(&self) -> Result<PaperLaw, UserError> {
+        match self.law {
+            LawName::Linear => {
+                if self.eta.is_some_and(|e| e != 1.0) || self.eps_star.is_finite() {
+                    return Err(UserError(
+                        "--law linear fixes eta = 1 and eps* = inf; drop --eta/--eps-star".into(),
+                    ));
+                }
+                Ok(PaperLaw::material_linear())
+            }
+            LawName::Paper => {
+                let eta = self.eta.ok_or_else(|| {
+                    UserError("--eta is required with --law paper (a number in (0, 1])".into())
+                })?;
+                Ok(PaperLaw::new(eta, self.eps_star)?)
+            }
+        }
+    }
+
+    fn kernel(&self) -> Kernel {
+        match self.kernel {
+            KernelName::Virial => Kernel::Virial,
+            KernelName::Unit => Kernel::Unit,
+        }
+    }
+}
+
+/// Parse, run, print; returns the exit code.
+pub fn run() -> i32 {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand) {
+                let _ = e.print();
+                return if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand { 2 } else { 0 };
+            }
+            let text = e.render().to_string();
+            let line = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("error: bad arguments");
+            eprintln!("{}", line.trim_end());
+            return 2;
+        }
+    };
+    let mut out = String::new();
+    match dispatch(cli, &mut out) {
+        Ok(()) => {
+            print!("{out}");
+            0
+        }
+        Err(UserError(msg)) => {
+            eprintln!("error: {msg}");
+            2
+        }
+    }
+}
+
+fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
+    match cli.command {
+        Command::Limits { law, json } => {
+            let l = law.law()?;
+            let lim = limits(&l)?;
+            let mut r = Record::new();
+            r.num("eta", l.eta());
+            if l.eps_star().is_finite() {
+                r.num("eps_star", l.eps_star());
+            }
+            r.num("nu_c", lim.nu_c);
+            r.num("alpha0_c", lim.alpha0_c);
+            r.num("e0_zz", lim.e0_zz);
+            r.num("fb_small", lim.fb_small);
+            r.num("rho_slope", lim.rho_slope);
+            r.num("n", lim.n);
+            r.num("alpha0_far", lim.alpha0_far);
+            r.num("fb_far", lim.fb_far);
+            if let Some(v) = lim.nu_lock {
+                r.num("nu_lock", v);
+            }
+            if let Some(v) = lim.fb_lock {
+                r.num("fb_lock", v);
+            }
+            out.push_str(&if json { r.to_json() } else { r.to_table() });
+            Ok(())
+        }
+        Command::Uniaxial(args) => uniaxial(args, out),
+    }
+}
+
+fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
+    let law = args.law.law()?;
+    let kernel = args.law.kernel();
+    let format = if args.json { Format::Json } else { args.format.unwrap_or(Format::Table) };
+    let es = law.eps_star();
+    if let Some(l) = args.stretch {
+        if l >= 1.0 + es {
+            return Err(UserError(format!(
+                "--stretch must be in (1, {}) for eps* = {es}, got {l}",
+                1.0 + es
+            )));
+        }
+    }
+    if args.reduced.is_some() && es.is_infinite() {
+        return Err(UserError("--reduced needs a finite --eps-star (reduced = (lz - 1)/eps*)".into()));
+    }
+    if let Some(n) = args.sweep {
+        let scale = match (args.max_strain, es.is_finite()) {
+            (Some(m), true) if m > es => {
+                return Err(UserError(format!("--max-strain must be in (0, eps* = {es}], got {m}")))
+            }
+            (Some(m), _) => m,
+            (None, true) => es,
+            (None, false) => {
+                return Err(UserError(
+                    "--sweep needs a finite --eps-star or a --max-strain (a number > 0)".into(),
+                ))
+            }
+        };
+        let pts = sweep_uniaxial(&law, kernel, n as usize, scale)?;
+        let recs: Vec<Record> = pts.iter().map(output::uniaxial_record).collect();
+        out.push_str(&output::render_many(&recs, format, "points"));
+        return Ok(());
+    }
+    let input = match (args.stretch, args.reduced) {
+        (Some(l), _) => UniaxialInput::Stretch(l),
+        (None, Some(x)) => UniaxialInput::Reduced(x),
+        _ => unreachable!("clap requires one of --stretch, --reduced, --sweep"),
+    };
+    let p = solve_uniaxial(&law, kernel, input)?;
+    let rec = output::uniaxial_record(&p);
+    out.push_str(&output::render_one(&rec, format));
+    Ok(())
+}

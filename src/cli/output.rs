@@ -1,0 +1,165 @@
+//! Formatting of results: JSON (full precision, `null` for values a double cannot hold, with their
+//! logarithm beside them), CSV and readable tables.
+
+use clap::ValueEnum;
+use fibernet::numeric::uniaxial::UniaxialPoint;
+use serde_json::{Map, Value};
+
+/// Output formats.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq)]
+pub enum Format {
+    /// A readable table.
+    Table,
+    /// Comma-separated values with a header.
+    Csv,
+    /// One JSON document.
+    Json,
+}
+
+/// An ordered record of named values.
+#[derive(Debug, Clone, Default)]
+pub struct Record {
+    fields: Vec<(&'static str, Value)>,
+}
+
+fn number(v: f64) -> Value {
+    serde_json::Number::from_f64(v).map_or(Value::Null, Value::Number)
+}
+
+impl Record {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// A finite number (anything else becomes `null`).
+    pub fn num(&mut self, key: &'static str, v: f64) {
+        self.fields.push((key, number(v)));
+    }
+
+    /// A value with its logarithm: `null` when the value overflowed to `inf` or underflowed below
+    /// the normal range while its logarithm is finite.
+    pub fn num_logged(&mut self, key: &'static str, v: f64, ln: f64) {
+        let representable = v.is_finite() && (v == 0.0 && ln == f64::NEG_INFINITY || v.abs() >= f64::MIN_POSITIVE);
+        self.fields.push((key, if representable { number(v) } else { Value::Null }));
+    }
+
+    pub fn opt(&mut self, key: &'static str, v: Option<f64>) {
+        self.fields.push((key, v.map_or(Value::Null, number)));
+    }
+
+    pub fn to_value(&self) -> Value {
+        let mut m = Map::new();
+        for (k, v) in &self.fields {
+            m.insert((*k).to_string(), v.clone());
+        }
+        Value::Object(m)
+    }
+
+    pub fn to_json(&self) -> String {
+        let mut s = serde_json::to_string_pretty(&self.to_value()).expect("json");
+        s.push('\n');
+        s
+    }
+
+    pub fn to_table(&self) -> String {
+        let w = self.fields.iter().map(|(k, _)| k.len()).max().unwrap_or(0);
+        let mut s = String::new();
+        for (k, v) in &self.fields {
+            let text = match v {
+                Value::Number(n) => format!("{}", n.as_f64().unwrap_or(f64::NAN)),
+                other => cell(other),
+            };
+            s.push_str(&format!("{k:<w$}  {text}\n"));
+        }
+        s
+    }
+}
+
+fn cell(v: &Value) -> String {
+    match v {
+        Value::Number(n) => {
+            let x = n.as_f64().unwrap_or(f64::NAN);
+            format!("{x:.9e}")
+        }
+        Value::Null => "null".into(),
+        other => other.to_string(),
+    }
+}
+
+fn csv_cell(v: &Value) -> String {
+    match v {
+        Value::Null => String::new(),
+        other => other.to_string(),
+    }
+}
+
+/// One record in the given format.
+pub fn render_one(r: &Record, f: Format) -> String {
+    match f {
+        Format::Json => r.to_json(),
+        Format::Table => r.to_table(),
+        Format::Csv => render_many(std::slice::from_ref(r), Format::Csv, ""),
+    }
+}
+
+/// Many records of the same keys: `{"<key>": [...]}` in JSON, rows in CSV and tables.
+pub fn render_many(rs: &[Record], f: Format, key: &str) -> String {
+    let header: Vec<&str> = rs.first().map(|r| r.fields.iter().map(|(k, _)| *k).collect()).unwrap_or_default();
+    match f {
+        Format::Json => {
+            let mut m = Map::new();
+            m.insert(key.to_string(), Value::Array(rs.iter().map(Record::to_value).collect()));
+            let mut s = serde_json::to_string_pretty(&Value::Object(m)).expect("json");
+            s.push('\n');
+            s
+        }
+        Format::Csv => {
+            let mut s = header.join(",");
+            s.push('\n');
+            for r in rs {
+                let row: Vec<String> = r.fields.iter().map(|(_, v)| csv_cell(v)).collect();
+                s.push_str(&row.join(","));
+                s.push('\n');
+            }
+            s
+        }
+        Format::Table => {
+            let w = 16;
+            let mut s = String::new();
+            for h in &header {
+                s.push_str(&format!("{h:>w$} "));
+            }
+            s.push('\n');
+            for r in rs {
+                for (_, v) in &r.fields {
+                    s.push_str(&format!("{:>w$} ", cell(v)));
+                }
+                s.push('\n');
+            }
+            s
+        }
+    }
+}
+
+/// The INTERFACE.md keys of one uniaxial point (plus `ln_sigma_zz`, `ln_e_tangent`).
+pub fn uniaxial_record(p: &UniaxialPoint) -> Record {
+    let mut r = Record::new();
+    r.num("stretch", p.stretch);
+    r.opt("reduced", p.reduced);
+    r.num_logged("lambda_x", p.lambda_x, p.ln_lambda_x);
+    r.num("ln_lambda_x", p.ln_lambda_x);
+    r.num_logged("k", p.k, p.ln_k);
+    r.num("ln_k", p.ln_k);
+    r.num("nu", p.nu);
+    r.num("s", p.s);
+    r.num_logged("rho", p.rho, p.ln_rho);
+    r.num("ln_rho", p.ln_rho);
+    r.num("fb", p.fb);
+    r.num("alpha0", p.alpha0);
+    r.num_logged("sigma_zz", p.sigma_zz, p.ln_sigma_zz);
+    r.num("ln_sigma_zz", p.ln_sigma_zz);
+    r.num_logged("e_zz", p.e_zz, p.ln_sigma_zz - p.strain.ln());
+    r.num_logged("e_tangent", p.e_tangent, p.ln_e_tangent);
+    r.num("ln_e_tangent", p.ln_e_tangent);
+    r
+}
