@@ -55,7 +55,9 @@ pub enum FiberError {
         upper: f64,
     },
     /// A reduced stretch outside `(0, 1)`, or one given for a law without a lock.
-    #[error("reduced stretch (lz - 1)/eps* must be in (0, 1) and needs a finite eps*, got {reduced}")]
+    #[error(
+        "reduced stretch (lz - 1)/eps* must be in (0, 1) and needs a finite eps*, got {reduced}"
+    )]
     ReducedOutOfRange {
         /// The rejected value.
         reduced: f64,

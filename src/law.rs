@@ -11,8 +11,8 @@
 //! [`LinearLaw`] (the material-linear reference as a type of its own, which shows how other laws
 //! plug in).
 
-use crate::error::FiberError;
 use crate::Number;
+use crate::error::FiberError;
 
 /// A single-fiber tension law `T(e)/c0`.
 ///
@@ -55,7 +55,7 @@ pub trait FiberLaw {
 /// ```
 /// use fibernet::{FiberLaw, PaperLaw};
 /// let law = PaperLaw::new(0.05, 0.3).unwrap();
-/// assert_eq!(law.buckled_tension(-0.1), -0.005);
+/// approx::assert_relative_eq!(law.buckled_tension(-0.1), -0.005, max_relative = 1e-15);
 /// approx::assert_relative_eq!(law.taut_tension(0.15), 0.6, max_relative = 1e-15);
 /// assert!(PaperLaw::new(0.0, 0.3).is_err());
 /// ```
@@ -137,10 +137,19 @@ impl FiberLaw for PaperLaw {
         if self.eps_star.is_infinite() {
             return e * e * 0.5;
         }
-        // U = eps*^2 (u/(1-u) + ln(1-u)), u = e/eps*: written so that small e keeps its digits.
+        // U = eps*^2 (u/(1-u) + ln(1-u)), u = e/eps*. The two terms cancel to u^2/2 at small u,
+        // so there U = eps*^2 u^2 sum_k (k+1)/(k+2) u^k (25 terms reach 1e-17 for u < 0.2).
         let u = e / self.eps_star;
+        let es2 = self.eps_star * self.eps_star;
+        if u.re() < 0.2 {
+            let mut acc = D::zero();
+            for k in (0..25).rev() {
+                acc = acc * u + (k as f64 + 1.0) / (k as f64 + 2.0);
+            }
+            return acc * u * u * es2;
+        }
         let one_minus = -u + 1.0;
-        (u / one_minus + (-u).ln_1p()) * (self.eps_star * self.eps_star)
+        (u / one_minus + (-u).ln_1p()) * es2
     }
 
     fn lock_strain(&self) -> Option<f64> {
@@ -186,7 +195,7 @@ impl FiberLaw for LinearLaw {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use num_dual::{first_derivative, Dual64};
+    use num_dual::{Dual64, first_derivative};
 
     #[test]
     fn constructors_reject_bad_input() {

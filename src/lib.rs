@@ -38,3 +38,8 @@ use num_dual::DualNum;
 /// The scalar types the model is written for: `f64` and num-dual's dual numbers over `f64`.
 pub trait Number: DualNum<Primitive = f64> + Copy {}
 impl<T: DualNum<Primitive = f64> + Copy> Number for T {}
+
+/// The README's Rust examples, compiled and run as doc tests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

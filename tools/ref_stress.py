@@ -64,8 +64,9 @@ Method
   Tangent modulus e_tangent = dSigma_zz/dlz along the equilibrium path by implicit differentiation
   with ANALYTIC partial derivatives integrated by the same quadrature (not finite differences):
       dSzz/dlz = dSzz/dl1 + dSzz/dx * dx/dlz,  dx/dlz = -(dI22/dl1)/(dI22/dx),
-  Szz = (2/pi) l1 e^-x I11.  Checked (asserted to 25 digits) against 4th-order central
-  differences of the integrals at dps 60 for several points, and for two cases against a central
+  Szz = (2/pi) l1 e^-x I11.  Checked (asserted to 25 digits, error relative to
+  max(|partial|, |integral|)) against 4th-order central differences of the integrals at dps 60
+  for several points, and for two cases against a central
   difference along the solved path (lx re-solved at lz +- h, +-2h, dps 60).
   Also asserted: (0.05, 0.3) at X = 0.999 gives lx = 1.122320911e-19 (10 digits, public value);
   material-linear small-stretch nu -> 1/3 and E -> 1/3.
@@ -571,7 +572,8 @@ def solve_uniaxial(law, e1f, xguess):
 
 
 def check_partials(law, e1f, xf):
-    """analytic partials vs 4th-order central differences at dps 60; returns min digits."""
+    """analytic partials vs 4th-order central differences (step 1e-12) at dps 60; returns min digits
+    (error measured relative to max(|partial|, |integral|))."""
     with mp.workdps(VALID_DPS):
         e1 = mpf(e1f)
         x = mpf(xf)
@@ -585,7 +587,11 @@ def check_partials(law, e1f, xf):
             vals = {dd: fun(x0 + dd * h) for dd in (-2, -1, 1, 2)}
             for key in ('i11', 'i22'):
                 fd = (8 * (vals[1][key] - vals[-1][key]) - (vals[2][key] - vals[-2][key])) / (12 * h)
-                res.append(digits(fd, r['d' + key[1:] + '_' + suffix]))
+                an = r['d' + key[1:] + '_' + suffix]
+                # relative to max(|derivative|, |integral|): dI11/dx ~ l2^2-small near the lock,
+                # finite differences cannot resolve it below the integral's own rounding
+                scale = max(abs(an), abs(r[key]))
+                res.append(min(40.0, float(-mpmath.log10(abs(fd - an) / scale))) if fd != an else 40.0)
         return min(res)
 
 

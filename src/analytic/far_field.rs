@@ -14,11 +14,11 @@
 //! Decay laws (eq:ff_k, eq:ff_S, eq:ff_rho): `k - 1 ~ -(n+1) u/R`, `S ~ (k-1)/2`,
 //! `rho/rho0 - 1 ~ -(1-n) u/R`; the far-field buckled fraction is `1 - (2/pi) atan(sqrt n)`.
 
+use crate::Number;
 use crate::analytic::small_strain::{cone_moduli, lift_root};
 use crate::error::FiberError;
-use crate::numeric::roots::{newton_bracketed, Tolerance};
-use crate::Number;
-use num_dual::{first_derivative, Dual, Dual64};
+use crate::numeric::roots::{Tolerance, newton_bracketed};
+use num_dual::{Dual, Dual64, first_derivative};
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI};
 
 /// The far-field condition `h(a0) = sin^4 a0 C_rrrr - cos^4 a0 C_pppp` (module docs).
@@ -40,13 +40,20 @@ pub fn alpha0_far<D: Number>(eta: D) -> Result<D, FiberError> {
     }
     let n_guess = (15.0 * PI * e / 64.0).powf(0.4).min(1.0);
     let guess = n_guess.sqrt().atan();
-    let f = |a: f64| {
+    let f = |a: f64, _: bool| {
         Ok(first_derivative(
             |x: Dual64| far_field_residual(Dual64::from(e), x),
             a,
         ))
     };
-    let a0 = newton_bracketed(f, guess, 0.0, FRAC_PI_2, Tolerance::default(), "far-field exponent")?;
+    let a0 = newton_bracketed(
+        f,
+        guess,
+        0.0,
+        FRAC_PI_2,
+        Tolerance::default(),
+        "far-field exponent",
+    )?;
     Ok(lift_root(
         |a: Dual<D>, eta: Dual<D>| far_field_residual(eta, a),
         a0,
@@ -57,7 +64,7 @@ pub fn alpha0_far<D: Number>(eta: D) -> Result<D, FiberError> {
 /// Far-field decay exponent `n(eta)`, `|u| ~ R^-n` (eq:ff_beta): `n(1) = 1`.
 ///
 /// ```
-/// let n = fibernet::analytic::far_field::exponent(0.05).unwrap();
+/// let n: f64 = fibernet::analytic::far_field::exponent(0.05).unwrap();
 /// assert!((n - 0.2826).abs() < 1e-4); // SPEC §6
 /// ```
 ///
@@ -117,6 +124,9 @@ mod tests {
 
     #[test]
     fn exponent_rejects_bad_eta() {
-        assert!(matches!(exponent(1.5), Err(FiberError::EtaOutOfRange { .. })));
+        assert!(matches!(
+            exponent(1.5),
+            Err(FiberError::EtaOutOfRange { .. })
+        ));
     }
 }

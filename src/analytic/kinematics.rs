@@ -100,7 +100,11 @@ mod tests {
         let h = 1e-6;
         for &a in &[0.1, 0.7, 1.3] {
             let dat = (deformed_angle(a + h, k) - deformed_angle(a - h, k)) / (2.0 * h);
-            assert_relative_eq!(orientation_density(deformed_angle(a, k), k) * dat, 1.0 / PI, max_relative = 1e-8);
+            assert_relative_eq!(
+                orientation_density(deformed_angle(a, k), k) * dat,
+                1.0 / PI,
+                max_relative = 1e-8
+            );
         }
         // Normalization: 2 int_0^{pi/2} P(at) dat = 1 (P is even).
         let half = FRAC_PI_2 * 0.5;
@@ -125,7 +129,11 @@ mod tests {
     fn crossover_matches_eq_astar() {
         let (l1, l2): (f64, f64) = (1.2, 0.7);
         let a0 = crossover_angle(l1 - 1.0, l2 - 1.0);
-        assert_relative_eq!(a0.cos().powi(2), (1.0 - l2 * l2) / (l1 * l1 - l2 * l2), max_relative = 1e-14);
+        assert_relative_eq!(
+            a0.cos().powi(2),
+            (1.0 - l2 * l2) / (l1 * l1 - l2 * l2),
+            max_relative = 1e-14
+        );
         assert_eq!(crossover_angle(0.1, 0.05), FRAC_PI_2);
         assert_eq!(crossover_angle(-0.1, -0.2), 0.0);
     }
@@ -133,7 +141,11 @@ mod tests {
     #[test]
     fn order_from_log_agrees() {
         for &k in &[1.0, 1.5, 10.0, 1e10] {
-            assert_relative_eq!(order_parameter_from_ln_k(f64::ln(k)), order_parameter(k), max_relative = 1e-15);
+            assert_relative_eq!(
+                order_parameter_from_ln_k(f64::ln(k)),
+                order_parameter(k),
+                max_relative = 1e-15
+            );
         }
         assert_eq!(order_parameter_from_ln_k(1e5), 1.0);
     }

@@ -56,7 +56,15 @@ pub fn limits(law: &PaperLaw) -> Result<Limits, FiberError> {
         n: alpha0_far.tan().powi(2),
         alpha0_far,
         fb_far: 1.0 - std::f64::consts::FRAC_2_PI * alpha0_far,
-        nu_lock: if finite { Some(lock::nu_lock(es)?) } else { None },
-        fb_lock: if finite { Some(lock::fb_lock(es)?) } else { None },
+        nu_lock: if finite {
+            Some(lock::nu_lock(es)?)
+        } else {
+            None
+        },
+        fb_lock: if finite {
+            Some(lock::fb_lock(es)?)
+        } else {
+            None
+        },
     })
 }

@@ -20,10 +20,10 @@
 //! `A`, `B` lose digits to cancellation in their printed closed forms for small `a`; below
 //! `a = 1/2` they are summed from their Taylor series.
 
-use crate::error::FiberError;
-use crate::numeric::roots::{newton_bracketed, Tolerance};
 use crate::Number;
-use num_dual::{first_derivative, implicit_derivative, Dual, Dual64};
+use crate::error::FiberError;
+use crate::numeric::roots::{Tolerance, newton_bracketed};
+use num_dual::{Dual, Dual64, first_derivative, implicit_derivative};
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI};
 
 const SERIES_BELOW: f64 = 0.5;
@@ -111,12 +111,16 @@ pub fn alpha0_c<D: Number>(eta: D) -> Result<D, FiberError> {
     let e = eta.re();
     check_eta(e)?;
     let guess = (45.0 * PI * e / 32.0).powf(0.2).min(PI / 3.0);
-    let f = |a: f64| {
+    let f = |a: f64, _: bool| {
         let (v, d) = first_derivative(|x: Dual64| nu_c_residual(Dual64::from(e), x), a);
         Ok((v, d))
     };
     let a0 = newton_bracketed(f, guess, 0.0, FRAC_PI_2, Tolerance::default(), "alpha0_c")?;
-    Ok(lift_root(|a: Dual<D>, eta: Dual<D>| nu_c_residual(eta, a), a0, eta))
+    Ok(lift_root(
+        |a: Dual<D>, eta: Dual<D>| nu_c_residual(eta, a),
+        a0,
+        eta,
+    ))
 }
 
 /// Lift a root `x0` of `g(x, p) = 0` found in `f64` to the dual type of `p` by implicit
@@ -153,7 +157,10 @@ pub fn e0_zz<D: Number>(eta: D) -> Result<D, FiberError> {
     let a0 = alpha0_c(eta)?;
     let (s, c) = a0.sin_cos();
     let nu = (c / s).powi(2);
-    Ok(((-eta + 1.0) * (moment_c(a0) - nu * moment_a(a0)) + eta * (PI / 16.0) * (-nu + 3.0)) * FRAC_2_PI)
+    Ok(
+        ((-eta + 1.0) * (moment_c(a0) - nu * moment_a(a0)) + eta * (PI / 16.0) * (-nu + 3.0))
+            * FRAC_2_PI,
+    )
 }
 
 /// Small-strain buckled fraction `1 - 2 alpha0_c/pi`.
@@ -213,7 +220,7 @@ mod tests {
 
     #[test]
     fn moments_series_and_closed_forms_agree_at_switch() {
-        for &a in &[0.4999999, 0.5000001] {
+        for &a in &[0.4999999f64, 0.5000001] {
             let closed_a = a * 0.125 - (4.0 * a).sin() / 32.0;
             let closed_b = 0.375 * a - (2.0 * a).sin() / 4.0 + (4.0 * a).sin() / 32.0;
             assert_relative_eq!(moment_a(a), closed_a, max_relative = 1e-14);
@@ -239,6 +246,9 @@ mod tests {
     #[test]
     fn nu_c_rejects_bad_eta() {
         assert!(matches!(nu_c(0.0), Err(FiberError::EtaOutOfRange { .. })));
-        assert!(matches!(nu_c(f64::NAN), Err(FiberError::EtaOutOfRange { .. })));
+        assert!(matches!(
+            nu_c(f64::NAN),
+            Err(FiberError::EtaOutOfRange { .. })
+        ));
     }
 }

@@ -4,7 +4,7 @@ mod output;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use fibernet::analytic::limits::limits;
-use fibernet::numeric::uniaxial::{solve_uniaxial, sweep_uniaxial, UniaxialInput};
+use fibernet::numeric::uniaxial::{UniaxialInput, solve_uniaxial, sweep_uniaxial};
 use fibernet::{FiberError, Kernel, PaperLaw};
 use output::{Format, Record};
 
@@ -172,12 +172,24 @@ pub fn run() -> i32 {
         Ok(c) => c,
         Err(e) => {
             use clap::error::ErrorKind;
-            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand) {
+            if matches!(
+                e.kind(),
+                ErrorKind::DisplayHelp
+                    | ErrorKind::DisplayVersion
+                    | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+            ) {
                 let _ = e.print();
-                return if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand { 2 } else { 0 };
+                return if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                    2
+                } else {
+                    0
+                };
             }
             let text = e.render().to_string();
-            let line = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("error: bad arguments");
+            let line = text
+                .lines()
+                .find(|l| !l.trim().is_empty())
+                .unwrap_or("error: bad arguments");
             eprintln!("{}", line.trim_end());
             return 2;
         }
@@ -229,30 +241,38 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
 fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
     let law = args.law.law()?;
     let kernel = args.law.kernel();
-    let format = if args.json { Format::Json } else { args.format.unwrap_or(Format::Table) };
+    let format = if args.json {
+        Format::Json
+    } else {
+        args.format.unwrap_or(Format::Table)
+    };
     let es = law.eps_star();
-    if let Some(l) = args.stretch {
-        if l >= 1.0 + es {
-            return Err(UserError(format!(
-                "--stretch must be in (1, {}) for eps* = {es}, got {l}",
-                1.0 + es
-            )));
-        }
+    if let Some(l) = args.stretch
+        && l >= 1.0 + es
+    {
+        return Err(UserError(format!(
+            "--stretch must be in (1, {}) for eps* = {es}, got {l}",
+            1.0 + es
+        )));
     }
     if args.reduced.is_some() && es.is_infinite() {
-        return Err(UserError("--reduced needs a finite --eps-star (reduced = (lz - 1)/eps*)".into()));
+        return Err(UserError(
+            "--reduced needs a finite --eps-star (reduced = (lz - 1)/eps*)".into(),
+        ));
     }
     if let Some(n) = args.sweep {
         let scale = match (args.max_strain, es.is_finite()) {
             (Some(m), true) if m > es => {
-                return Err(UserError(format!("--max-strain must be in (0, eps* = {es}], got {m}")))
+                return Err(UserError(format!(
+                    "--max-strain must be in (0, eps* = {es}], got {m}"
+                )));
             }
             (Some(m), _) => m,
             (None, true) => es,
             (None, false) => {
                 return Err(UserError(
                     "--sweep needs a finite --eps-star or a --max-strain (a number > 0)".into(),
-                ))
+                ));
             }
         };
         let pts = sweep_uniaxial(&law, kernel, n as usize, scale)?;

@@ -39,8 +39,16 @@ impl Record {
     /// A value with its logarithm: `null` when the value overflowed to `inf` or underflowed below
     /// the normal range while its logarithm is finite.
     pub fn num_logged(&mut self, key: &'static str, v: f64, ln: f64) {
-        let representable = v.is_finite() && (v == 0.0 && ln == f64::NEG_INFINITY || v.abs() >= f64::MIN_POSITIVE);
-        self.fields.push((key, if representable { number(v) } else { Value::Null }));
+        let representable =
+            v.is_finite() && (v == 0.0 && ln == f64::NEG_INFINITY || v.abs() >= f64::MIN_POSITIVE);
+        self.fields.push((
+            key,
+            if representable {
+                number(v)
+            } else {
+                Value::Null
+            },
+        ));
     }
 
     pub fn opt(&mut self, key: &'static str, v: Option<f64>) {
@@ -102,13 +110,22 @@ pub fn render_one(r: &Record, f: Format) -> String {
     }
 }
 
+/// Columns left out of sweep tables.
+const TABLE_SKIP: [&str; 2] = ["alpha0", "e_zz"];
+
 /// Many records of the same keys: `{"<key>": [...]}` in JSON, rows in CSV and tables.
 pub fn render_many(rs: &[Record], f: Format, key: &str) -> String {
-    let header: Vec<&str> = rs.first().map(|r| r.fields.iter().map(|(k, _)| *k).collect()).unwrap_or_default();
+    let header: Vec<&str> = rs
+        .first()
+        .map(|r| r.fields.iter().map(|(k, _)| *k).collect())
+        .unwrap_or_default();
     match f {
         Format::Json => {
             let mut m = Map::new();
-            m.insert(key.to_string(), Value::Array(rs.iter().map(Record::to_value).collect()));
+            m.insert(
+                key.to_string(),
+                Value::Array(rs.iter().map(Record::to_value).collect()),
+            );
             let mut s = serde_json::to_string_pretty(&Value::Object(m)).expect("json");
             s.push('\n');
             s
@@ -124,15 +141,22 @@ pub fn render_many(rs: &[Record], f: Format, key: &str) -> String {
             s
         }
         Format::Table => {
+            // A readable subset of the columns (CSV and JSON carry them all).
+            let keep: Vec<usize> = header
+                .iter()
+                .enumerate()
+                .filter(|(_, h)| !h.starts_with("ln_") && !TABLE_SKIP.contains(h))
+                .map(|(i, _)| i)
+                .collect();
             let w = 16;
             let mut s = String::new();
-            for h in &header {
-                s.push_str(&format!("{h:>w$} "));
+            for &i in &keep {
+                s.push_str(&format!("{:>w$} ", header[i]));
             }
             s.push('\n');
             for r in rs {
-                for (_, v) in &r.fields {
-                    s.push_str(&format!("{:>w$} ", cell(v)));
+                for &i in &keep {
+                    s.push_str(&format!("{:>w$} ", cell(&r.fields[i].1)));
                 }
                 s.push('\n');
             }

@@ -133,7 +133,7 @@ pub fn carlson_rd<D: Number>(x: D, y: D, z: D) -> D {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
-    use num_dual::{first_derivative, Dual64};
+    use num_dual::{Dual64, first_derivative};
 
     #[test]
     fn gauss_legendre_integrates_polynomials_exactly() {
@@ -184,7 +184,11 @@ mod tests {
         // Logarithmic limit: R_F(0, t, 1) ~ ln(4/sqrt t) as t -> 0 (DLMF 19.20.3 with corrections
         // O(t ln t)).
         let t: f64 = 1e-40;
-        assert_relative_eq!(carlson_rf(0.0, t, 1.0), (4.0 / t.sqrt()).ln(), max_relative = 1e-15);
+        assert_relative_eq!(
+            carlson_rf(0.0, t, 1.0),
+            (4.0 / t.sqrt()).ln(),
+            max_relative = 1e-15
+        );
     }
 
     #[test]
@@ -192,7 +196,10 @@ mod tests {
         // d R_F / dx = -R_D(y, z, x)/6 (DLMF 19.18.1).
         let (y, z) = (0.7, 1.9);
         let x0 = 0.3;
-        let (_, d) = first_derivative(|x: Dual64| carlson_rf(x, Dual64::from(y), Dual64::from(z)), x0);
+        let (_, d) = first_derivative(
+            |x: Dual64| carlson_rf(x, Dual64::from(y), Dual64::from(z)),
+            x0,
+        );
         assert_relative_eq!(d, -carlson_rd(y, z, x0) / 6.0, max_relative = 1e-13);
     }
 }

@@ -31,12 +31,14 @@ impl Default for Tolerance {
 }
 
 /// Find a root of `f` in the bracket `[lo, hi]` (with `f(lo)`, `f(hi)` of opposite signs), starting
-/// from `x0`. `f` returns the value and the derivative.
+/// from `x0`. `f(x, true)` returns the value and the derivative; `f(x, false)` may skip the
+/// derivative (return anything in its place), which the bracket checks and the final confirmation
+/// use.
 ///
 /// ```
 /// use fibernet::numeric::roots::{newton_bracketed, Tolerance};
 /// // A residual scaled by 1e-30: a solver that stops on small |f| would accept x = 0.
-/// let f = |x: f64| Ok::<_, fibernet::FiberError>((1e-30 * (x * x - 2.0), 2e-30 * x));
+/// let f = |x: f64, _: bool| Ok::<_, fibernet::FiberError>((1e-30 * (x * x - 2.0), 2e-30 * x));
 /// let r = newton_bracketed(f, 1.0, 0.0, 2.0, Tolerance::default(), "doc").unwrap();
 /// approx::assert_relative_eq!(r, 2f64.sqrt(), max_relative = 1e-15);
 /// ```
@@ -53,11 +55,29 @@ pub fn newton_bracketed<F>(
     solver: &'static str,
 ) -> Result<f64, FiberError>
 where
-    F: FnMut(f64) -> Result<(f64, f64), FiberError>,
+    F: FnMut(f64, bool) -> Result<(f64, f64), FiberError>,
+{
+    let (flo, _) = f(lo, false)?;
+    let (fhi, _) = f(hi, false)?;
+    newton_in_bracket(f, x0, (lo, flo), (hi, fhi), tol, solver)
+}
+
+/// As [`newton_bracketed`], with the residuals at the bracket ends already known.
+///
+/// # Errors
+/// As [`newton_bracketed`].
+pub fn newton_in_bracket<F>(
+    mut f: F,
+    x0: f64,
+    (lo, flo): (f64, f64),
+    (hi, fhi): (f64, f64),
+    tol: Tolerance,
+    solver: &'static str,
+) -> Result<f64, FiberError>
+where
+    F: FnMut(f64, bool) -> Result<(f64, f64), FiberError>,
 {
     let fail = |reason: String| FiberError::NoConvergence { solver, reason };
-    let (flo, _) = f(lo)?;
-    let (fhi, _) = f(hi)?;
     if flo == 0.0 {
         return Ok(lo);
     }
@@ -71,17 +91,25 @@ where
     }
     // Orient so that f(a) < 0 < f(b).
     let (mut a, mut b) = if flo < 0.0 { (lo, hi) } else { (hi, lo) };
-    let mut x = if x0 > lo.min(hi) && x0 < lo.max(hi) { x0 } else { 0.5 * (lo + hi) };
+    let mut x = if x0 > lo.min(hi) && x0 < lo.max(hi) {
+        x0
+    } else {
+        0.5 * (lo + hi)
+    };
     let mut width_old = (b - a).abs();
     for _ in 0..300 {
-        let (fx, dfx) = f(x)?;
+        let (fx, dfx) = f(x, true)?;
         if !fx.is_finite() {
             return Err(fail(format!("residual is not finite at x = {x:e}")));
         }
         if fx == 0.0 {
             return Ok(x);
         }
-        if fx < 0.0 { a = x } else { b = x }
+        if fx < 0.0 {
+            a = x
+        } else {
+            b = x
+        }
         let newton = x - fx / dfx;
         let inside = dfx.is_finite() && dfx != 0.0 && (newton - a) * (newton - b) < 0.0;
         let width = (b - a).abs();
@@ -103,20 +131,22 @@ where
 
 fn confirm<F>(f: &mut F, x: f64, h: f64, solver: &'static str) -> Result<f64, FiberError>
 where
-    F: FnMut(f64) -> Result<(f64, f64), FiberError>,
+    F: FnMut(f64, bool) -> Result<(f64, f64), FiberError>,
 {
-    let (fx, _) = f(x)?;
+    let (fx, _) = f(x, false)?;
     if fx == 0.0 {
         return Ok(x);
     }
-    // Widen h by a few ulps so that x +- h are distinct doubles.
+    // Widen h by a few ulps so that x +- h are distinct doubles; the residual must have the
+    // opposite sign on one side within h.
     let h = h.max(4.0 * f64::EPSILON * x.abs()).max(f64::MIN_POSITIVE);
     for k in 0..4 {
         let hk = h * 4f64.powi(k);
-        let (fm, _) = f(x - hk)?;
-        let (fp, _) = f(x + hk)?;
-        if fm.signum() != fp.signum() || fm == 0.0 || fp == 0.0 {
-            return Ok(x);
+        for side in [-1.0, 1.0] {
+            let (fs, _) = f(x + side * hk, false)?;
+            if fs == 0.0 || fs.signum() != fx.signum() {
+                return Ok(x);
+            }
         }
     }
     Err(FiberError::NoConvergence {
@@ -131,7 +161,7 @@ mod tests {
 
     #[test]
     fn finds_tiny_scaled_root() {
-        let f = |x: f64| Ok((1e-300 * (x - 0.3), 1e-300));
+        let f = |x: f64, _: bool| Ok((1e-300 * (x - 0.3), 1e-300));
         let r = newton_bracketed(f, 0.9, 0.0, 1.0, Tolerance::default(), "t").unwrap();
         assert!((r - 0.3).abs() < 1e-15);
     }
@@ -139,14 +169,14 @@ mod tests {
     #[test]
     fn survives_bad_derivative() {
         // Derivative deliberately wrong: must still converge by bisection.
-        let f = |x: f64| Ok((x.powi(3) - 0.001, 1e-9));
+        let f = |x: f64, _: bool| Ok((x.powi(3) - 0.001, 1e-9));
         let r = newton_bracketed(f, 0.5, -1.0, 1.0, Tolerance::default(), "t").unwrap();
         assert!((r - 0.1).abs() < 1e-15);
     }
 
     #[test]
     fn reports_missing_sign_change() {
-        let f = |x: f64| Ok((x * x + 1.0, 2.0 * x));
+        let f = |x: f64, _: bool| Ok((x * x + 1.0, 2.0 * x));
         assert!(matches!(
             newton_bracketed(f, 0.0, -1.0, 1.0, Tolerance::default(), "t"),
             Err(FiberError::NoConvergence { .. })

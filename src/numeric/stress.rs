@@ -34,10 +34,10 @@
 //! Everything is generic over [`Number`], so the same code yields partial derivatives and tangent
 //! moduli (`Dual64`, `DualSVec64<2>`, nested duals for second derivatives).
 
+use crate::Number;
 use crate::error::FiberError;
 use crate::law::FiberLaw;
 use crate::numeric::quadrature::{carlson_rd, gauss_legendre};
-use crate::Number;
 use num_dual::DualSVec64;
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2};
 
@@ -149,16 +149,28 @@ impl<D: Number> Deformation<D> {
     fn validate<L: FiberLaw>(&self, law: &L) -> Result<(), FiberError> {
         let (e1, e2) = (self.e1.re(), self.e2.re());
         if e1.is_nan() || e1.is_infinite() {
-            return Err(FiberError::NotFinite { name: "l1", value: e1 + 1.0 });
+            return Err(FiberError::NotFinite {
+                name: "l1",
+                value: e1 + 1.0,
+            });
         }
         if e2.is_nan() || e2.is_infinite() {
-            return Err(FiberError::NotFinite { name: "l2", value: e2 + 1.0 });
+            return Err(FiberError::NotFinite {
+                name: "l2",
+                value: e2 + 1.0,
+            });
         }
         if e1 <= -1.0 {
-            return Err(FiberError::NonPositiveStretch { name: "l1", value: e1 + 1.0 });
+            return Err(FiberError::NonPositiveStretch {
+                name: "l1",
+                value: e1 + 1.0,
+            });
         }
         if e2 <= -1.0 && self.ln_l2.is_none() {
-            return Err(FiberError::NonPositiveStretch { name: "l2", value: e2 + 1.0 });
+            return Err(FiberError::NonPositiveStretch {
+                name: "l2",
+                value: e2 + 1.0,
+            });
         }
         if let Some(es) = law.lock_strain() {
             let emax = e1.max(e2);
@@ -205,7 +217,10 @@ pub fn reduced_integrals<L: FiberLaw, D: Number>(
     def.validate(law)?;
     if def.e1.re() < def.e2.re() {
         let r = reduced_integrals_ordered(law, kernel, &def.swapped())?;
-        return Ok(ReducedIntegrals { i11: r.i22, i22: r.i11 });
+        return Ok(ReducedIntegrals {
+            i11: r.i22,
+            i22: r.i11,
+        });
     }
     reduced_integrals_ordered(law, kernel, def)
 }
@@ -253,7 +268,9 @@ pub fn tangent_stiffness<L: FiberLaw>(
     let y = D2::from_re(l2 - 1.0).derivative(1);
     let s = stress(law, kernel, &Deformation::from_strains(x, y))?;
     let g = |d: D2| {
-        let v = d.eps.unwrap_generic(nalgebra::Const::<2>, nalgebra::Const::<1>);
+        let v = d
+            .eps
+            .unwrap_generic(nalgebra::Const::<2>, nalgebra::Const::<1>);
         [v[0], v[1]]
     };
     Ok([g(s.s11), g(s.s22)])
@@ -265,9 +282,16 @@ pub fn tangent_stiffness<L: FiberLaw>(
 ///
 /// # Errors
 /// As [`reduced_integrals`].
-pub fn energy_density<L: FiberLaw, D: Number>(law: &L, def: &Deformation<D>) -> Result<D, FiberError> {
+pub fn energy_density<L: FiberLaw, D: Number>(
+    law: &L,
+    def: &Deformation<D>,
+) -> Result<D, FiberError> {
     def.validate(law)?;
-    let d = if def.e1.re() < def.e2.re() { def.swapped() } else { *def };
+    let d = if def.e1.re() < def.e2.re() {
+        def.swapped()
+    } else {
+        *def
+    };
     let a0 = d.crossover();
     let rule = gauss_legendre(64);
     let mut w = D::zero();
@@ -341,7 +365,12 @@ fn for_each_node<D: Number>(len: D, map: Map, mut f: impl FnMut(D, D)) {
     }
 }
 
-fn taut_side<L: FiberLaw, D: Number>(law: &L, kernel: Kernel, def: &Deformation<D>, a0: D) -> (D, D) {
+fn taut_side<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    def: &Deformation<D>,
+    a0: D,
+) -> (D, D) {
     let mut p11 = D::zero();
     let mut p22 = D::zero();
     if a0.re() <= 0.0 {
@@ -394,14 +423,18 @@ fn buckled_side<L: FiberLaw, D: Number>(
     }
     let l1 = def.e1 + 1.0;
     let ratio = def.l2.re() / l1.re();
-    if let Some(eta) = law.buckled_linear_stiffness() {
-        if ratio < CLOSED_FORM_RATIO {
-            return buckled_closed_form(eta, kernel, def, a0, b0, ratio);
-        }
+    if let Some(eta) = law.buckled_linear_stiffness()
+        && ratio < CLOSED_FORM_RATIO
+    {
+        return buckled_closed_form(eta, kernel, def, a0, b0, ratio);
     }
     // Quadrature in b = pi/2 - a on [0, b0]; a layer of width ~ atanh(l2/l1) at b = 0.
     let c = ratio.min(0.999_999).atanh();
-    let map = if c < MAP_FRACTION * b0.re() { Map::Sinh(c) } else { Map::Plain };
+    let map = if c < MAP_FRACTION * b0.re() {
+        Map::Sinh(c)
+    } else {
+        Map::Plain
+    };
     let mut p11 = D::zero();
     let mut p22 = D::zero();
     for_each_node(b0, map, |b, w| {
@@ -509,8 +542,10 @@ mod tests {
             let e1 = 0.2;
             let l2a = 0.5 * 1.2 * (1.0 + 1e-12);
             let l2b = 0.5 * 1.2 * (1.0 - 1e-12);
-            let a = reduced_integrals(&law, kernel, &Deformation::from_strains(e1, l2a - 1.0)).unwrap();
-            let b = reduced_integrals(&law, kernel, &Deformation::from_strains(e1, l2b - 1.0)).unwrap();
+            let a =
+                reduced_integrals(&law, kernel, &Deformation::from_strains(e1, l2a - 1.0)).unwrap();
+            let b =
+                reduced_integrals(&law, kernel, &Deformation::from_strains(e1, l2b - 1.0)).unwrap();
             assert_relative_eq!(a.i11, b.i11, max_relative = 1e-11);
             assert_relative_eq!(a.i22, b.i22, max_relative = 1e-11);
         }
@@ -522,8 +557,18 @@ mod tests {
         let e1 = 0.25;
         let x_hi = (1.25f64 * 1.0000001e-9).ln();
         let x_lo = (1.25f64 * 0.9999999e-9).ln();
-        let a = reduced_integrals(&law, Kernel::Virial, &Deformation::from_strain_and_log_stretch(e1, x_hi)).unwrap();
-        let b = reduced_integrals(&law, Kernel::Virial, &Deformation::from_strain_and_log_stretch(e1, x_lo)).unwrap();
+        let a = reduced_integrals(
+            &law,
+            Kernel::Virial,
+            &Deformation::from_strain_and_log_stretch(e1, x_hi),
+        )
+        .unwrap();
+        let b = reduced_integrals(
+            &law,
+            Kernel::Virial,
+            &Deformation::from_strain_and_log_stretch(e1, x_lo),
+        )
+        .unwrap();
         // The two differ by the true change over the interval, ~1e-7 relative of the log term.
         assert_relative_eq!(a.i22, b.i22, max_relative = 1e-7);
         assert_relative_eq!(a.i11, b.i11, max_relative = 1e-12);
@@ -541,7 +586,11 @@ mod tests {
             Err(FiberError::NonPositiveStretch { .. })
         ));
         assert!(matches!(
-            stress(&law, Kernel::Virial, &Deformation::from_strains(f64::NAN, -0.1)),
+            stress(
+                &law,
+                Kernel::Virial,
+                &Deformation::from_strains(f64::NAN, -0.1)
+            ),
             Err(FiberError::NotFinite { .. })
         ));
     }

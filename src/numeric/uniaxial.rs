@@ -19,8 +19,8 @@
 use crate::asymptotic::small_strain::ln_lateral_start;
 use crate::error::FiberError;
 use crate::law::FiberLaw;
-use crate::numeric::roots::{newton_bracketed, Tolerance};
-use crate::numeric::stress::{reduced_integrals, Deformation, Kernel};
+use crate::numeric::roots::{Tolerance, newton_in_bracket};
+use crate::numeric::stress::{Deformation, Kernel, reduced_integrals};
 use num_dual::{Dual64, DualSVec64};
 use std::f64::consts::{FRAC_2_PI, PI};
 
@@ -98,7 +98,10 @@ fn resolve<L: FiberLaw>(law: &L, input: UniaxialInput) -> Result<(f64, Option<f6
         }
         UniaxialInput::Strain(e) => {
             if e.is_nan() || e <= 0.0 || e + 1.0 >= upper || e.is_infinite() {
-                return Err(FiberError::StretchOutOfRange { stretch: 1.0 + e, upper });
+                return Err(FiberError::StretchOutOfRange {
+                    stretch: 1.0 + e,
+                    upper,
+                });
             }
             Ok((e, lock.map(|es| e / es)))
         }
@@ -151,39 +154,48 @@ fn solve_from<L: FiberLaw>(
     reduced: Option<f64>,
     x0: f64,
 ) -> Result<UniaxialPoint, FiberError> {
-    let residual = |x: f64| -> Result<(f64, f64), FiberError> {
-        let xd = Dual64::from_re(x).derivative();
-        let def = Deformation::from_strain_and_log_stretch(Dual64::from(e1), xd);
-        let r = reduced_integrals(law, kernel, &def)?;
-        Ok((r.i22.re, r.i22.eps))
+    let residual = |x: f64, with_derivative: bool| -> Result<(f64, f64), FiberError> {
+        if with_derivative {
+            let xd = Dual64::from_re(x).derivative();
+            let def = Deformation::from_strain_and_log_stretch(Dual64::from(e1), xd);
+            let r = reduced_integrals(law, kernel, &def)?;
+            Ok((r.i22.re, r.i22.eps))
+        } else {
+            let def = Deformation::from_strain_and_log_stretch(e1, x);
+            Ok((reduced_integrals(law, kernel, &def)?.i22, f64::NAN))
+        }
     };
     let x0 = x0.min(-f64::MIN_POSITIVE);
-    let (f0, _) = residual(x0)?;
+    let (f0, _) = residual(x0, false)?;
     let (lo, hi) = if f0 < 0.0 {
         // Search upward for a positive residual; x = 0 always is (every fiber taut).
         let mut d = (0.25 * x0.abs()).max(1e-300);
-        let mut hi = x0 + d;
-        while hi < 0.0 && residual(hi)?.0 < 0.0 {
+        loop {
+            let hi = (x0 + d).min(0.0);
+            let (fh, _) = residual(hi, false)?;
+            if fh >= 0.0 || hi == 0.0 {
+                break ((x0, f0), (hi, fh));
+            }
             d *= 4.0;
-            hi = x0 + d;
         }
-        (x0, hi.min(0.0))
     } else {
         let mut d = (0.25 * x0.abs()).max(1e-3 * e1).max(1e-300);
-        let mut lo = x0 - d;
-        while residual(lo)?.0 >= 0.0 {
-            d *= 4.0;
-            lo = x0 - d;
+        loop {
+            let lo = x0 - d;
             if lo < -1e200 {
                 return Err(FiberError::NoConvergence {
                     solver: "uniaxial",
                     reason: "no lateral stretch makes the lateral stress vanish".into(),
                 });
             }
+            let (fl, _) = residual(lo, false)?;
+            if fl < 0.0 {
+                break ((lo, fl), (x0, f0));
+            }
+            d *= 4.0;
         }
-        (lo, x0)
     };
-    let x = newton_bracketed(residual, x0, lo, hi, Tolerance::default(), "uniaxial")?;
+    let x = newton_in_bracket(residual, x0, lo, hi, Tolerance::default(), "uniaxial")?;
     assemble(law, kernel, e1, reduced, x)
 }
 
@@ -200,7 +212,9 @@ fn assemble<L: FiberLaw>(
     let def = Deformation::from_strain_and_log_stretch(ed, xd);
     let r = reduced_integrals(law, kernel, &def)?;
     let grad = |d: D2| {
-        let v = d.eps.unwrap_generic(nalgebra::Const::<2>, nalgebra::Const::<1>);
+        let v = d
+            .eps
+            .unwrap_generic(nalgebra::Const::<2>, nalgebra::Const::<1>);
         (v[0], v[1])
     };
     let (g22_e, g22_x) = grad(r.i22);
@@ -263,7 +277,11 @@ pub fn sweep_uniaxial<L: FiberLaw>(
     scale: f64,
 ) -> Result<Vec<UniaxialPoint>, FiberError> {
     if n == 0 {
-        return Err(FiberError::OutOfRange { name: "sweep", range: "1..", value: 0.0 });
+        return Err(FiberError::OutOfRange {
+            name: "sweep",
+            range: "1..",
+            value: 0.0,
+        });
     }
     if !(scale.is_finite() && scale > 0.0) || law.lock_strain().is_some_and(|es| scale > es) {
         return Err(FiberError::OutOfRange {
