@@ -33,10 +33,10 @@ enum Command {
 #[derive(Args, Debug, Clone)]
 struct LawArgs {
     /// Buckling stiffness ratio eta, in (0, 1].
-    #[arg(long, value_parser = parse_eta)]
+    #[arg(long, value_parser = parse_eta, allow_negative_numbers = true)]
     eta: Option<f64>,
     /// Limiting fiber strain eps*, > 0, or inf (no stiffening).
-    #[arg(long = "eps-star", value_parser = parse_eps_star, default_value = "inf")]
+    #[arg(long = "eps-star", value_parser = parse_eps_star, default_value = "inf", allow_negative_numbers = true)]
     eps_star: f64,
     /// Fiber law: paper (buckling + stiffening) or linear (eta = 1, eps* = inf).
     #[arg(long, value_enum, default_value_t = LawName::Paper)]
@@ -64,16 +64,16 @@ struct UniaxialArgs {
     #[command(flatten)]
     law: LawArgs,
     /// Axial stretch lz, in (1, 1 + eps*).
-    #[arg(long, value_parser = parse_stretch)]
+    #[arg(long, value_parser = parse_stretch, allow_negative_numbers = true)]
     stretch: Option<f64>,
     /// Reduced stretch (lz - 1)/eps*, in (0, 1); needs a finite eps*.
-    #[arg(long, value_parser = parse_unit_open)]
+    #[arg(long, value_parser = parse_unit_open, allow_negative_numbers = true)]
     reduced: Option<f64>,
     /// Sweep of N points of (lz - 1)/eps* over (0, 1), denser near both ends.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=10_000_000))]
     sweep: Option<u32>,
     /// Strain scale of a sweep for a law without a lock (lz - 1 = scale X); default eps*.
-    #[arg(long = "max-strain", value_parser = parse_positive)]
+    #[arg(long = "max-strain", value_parser = parse_positive, allow_negative_numbers = true)]
     max_strain: Option<f64>,
     /// Output format.
     #[arg(long, value_enum)]

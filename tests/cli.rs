@@ -1,0 +1,236 @@
+//! The command-line contract (INTERFACE.md): JSON keys, exit codes, one-line errors with nothing
+//! on stdout.
+
+use serde_json::Value;
+use std::process::Command;
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_fibernet"))
+        .args(args)
+        .output()
+        .expect("run fibernet");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+fn json(args: &[&str]) -> Value {
+    let (code, out, err) = run(args);
+    assert_eq!(code, 0, "stderr: {err}");
+    serde_json::from_str(&out).expect("one JSON document")
+}
+
+#[test]
+fn uniaxial_issue_example() {
+    // Issue 2: lambda_x = 1.122320911e-19 (10 significant digits).
+    let v = json(&[
+        "uniaxial",
+        "--eta",
+        "0.05",
+        "--eps-star",
+        "0.3",
+        "--reduced",
+        "0.999",
+        "--json",
+    ]);
+    let lx = v["lambda_x"].as_f64().unwrap();
+    assert!((lx / 1.122320911e-19 - 1.0).abs() < 5e-10, "{lx}");
+    for key in [
+        "stretch",
+        "reduced",
+        "lambda_x",
+        "ln_lambda_x",
+        "k",
+        "ln_k",
+        "nu",
+        "s",
+        "rho",
+        "ln_rho",
+        "fb",
+        "alpha0",
+        "sigma_zz",
+        "e_zz",
+        "e_tangent",
+    ] {
+        assert!(v[key].is_number(), "{key} missing or not a number");
+    }
+}
+
+#[test]
+fn underflowed_values_are_null_with_logs() {
+    // Far enough toward the lock lx underflows: null, with ln_lambda_x finite.
+    let v = json(&[
+        "uniaxial",
+        "--eta",
+        "0.05",
+        "--eps-star",
+        "0.3",
+        "--reduced",
+        "0.9999999",
+        "--json",
+    ]);
+    assert!(v["lambda_x"].is_null());
+    assert!(v["k"].is_null());
+    assert!(v["ln_lambda_x"].as_f64().unwrap() < -745.0);
+    assert!(v["ln_k"].as_f64().unwrap() > 745.0);
+    assert!(v["nu"].is_number());
+}
+
+#[test]
+fn limits_keys() {
+    let v = json(&["limits", "--eta", "0.05", "--eps-star", "0.3", "--json"]);
+    for key in [
+        "nu_c",
+        "alpha0_c",
+        "e0_zz",
+        "fb_small",
+        "rho_slope",
+        "n",
+        "alpha0_far",
+        "fb_far",
+        "nu_lock",
+        "fb_lock",
+    ] {
+        assert!(v[key].is_number(), "{key}");
+    }
+    let v = json(&["limits", "--law", "linear", "--json"]);
+    assert!(v.get("nu_lock").is_none());
+    assert!((v["nu_c"].as_f64().unwrap() - 1.0 / 3.0).abs() < 1e-15);
+}
+
+#[test]
+fn sweeps_in_json_and_csv() {
+    let v = json(&[
+        "uniaxial",
+        "--eta",
+        "0.2",
+        "--eps-star",
+        "0.5",
+        "--sweep",
+        "7",
+        "--format",
+        "json",
+    ]);
+    let pts = v["points"].as_array().unwrap();
+    assert_eq!(pts.len(), 7);
+    let xs: Vec<f64> = pts.iter().map(|p| p["reduced"].as_f64().unwrap()).collect();
+    assert!(xs.windows(2).all(|w| w[0] < w[1]) && xs[0] > 0.0 && xs[6] < 1.0);
+    let (code, out, _) = run(&[
+        "uniaxial",
+        "--eta",
+        "0.2",
+        "--eps-star",
+        "0.5",
+        "--sweep",
+        "7",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 8);
+    assert!(lines[0].starts_with("stretch,reduced,lambda_x"));
+}
+
+#[test]
+fn bad_input_is_one_line_exit_2_and_silent_stdout() {
+    let cases: &[&[&str]] = &[
+        &[
+            "uniaxial",
+            "--eta",
+            "nan",
+            "--eps-star",
+            "0.3",
+            "--reduced",
+            "0.5",
+        ],
+        &[
+            "uniaxial",
+            "--eta",
+            "0",
+            "--eps-star",
+            "0.3",
+            "--reduced",
+            "0.5",
+        ],
+        &[
+            "uniaxial",
+            "--eta",
+            "1.5",
+            "--eps-star",
+            "0.3",
+            "--reduced",
+            "0.5",
+        ],
+        &[
+            "uniaxial",
+            "--eta",
+            "0.05",
+            "--eps-star",
+            "-1",
+            "--reduced",
+            "0.5",
+        ],
+        &[
+            "uniaxial",
+            "--eta",
+            "0.05",
+            "--eps-star",
+            "0.3",
+            "--stretch",
+            "1.3",
+        ],
+        &[
+            "uniaxial",
+            "--eta",
+            "0.05",
+            "--eps-star",
+            "0.3",
+            "--stretch",
+            "1.5",
+        ],
+        &[
+            "uniaxial",
+            "--eta",
+            "0.05",
+            "--eps-star",
+            "0.3",
+            "--stretch",
+            "inf",
+        ],
+        &[
+            "uniaxial",
+            "--eta",
+            "0.05",
+            "--eps-star",
+            "0.3",
+            "--reduced",
+            "1",
+        ],
+        &["uniaxial", "--eta", "0.05", "--reduced", "0.5"],
+        &[
+            "uniaxial",
+            "--eta",
+            "0.05",
+            "--eps-star",
+            "0.3",
+            "--reduced",
+            "0.5",
+            "--bogus",
+        ],
+        &["uniaxial", "--eps-star", "0.3", "--reduced", "0.5"],
+        &["limits", "--eta", "abc"],
+    ];
+    for args in cases {
+        let (code, out, err) = run(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?} printed {out}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(
+            err.contains("--") || err.contains("eta") || err.contains("stretch"),
+            "{args:?}: {err}"
+        );
+    }
+}
