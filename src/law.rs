@@ -22,15 +22,23 @@ pub trait FiberLaw {
     /// Tension on the taut branch, `e >= 0`.
     fn taut_tension<D: Number>(&self, e: D) -> D;
 
-    /// Tension on the taut branch given also the gap `eps* - e`, computed by the caller without
-    /// cancellation. Laws with a lock strain should use the gap; the default ignores it.
-    fn taut_tension_with_gap<D: Number>(&self, e: D, gap: D) -> D {
-        let _ = gap;
-        self.taut_tension(e)
-    }
-
     /// Tension on the buckled branch, `e < 0`.
     fn buckled_tension<D: Number>(&self, e: D) -> D;
+
+    /// `T(s phi)/s` on the taut branch, for a strain written as `e = s phi` (the stress kernel
+    /// works with strains scaled by `s`, so that it stays regular as `s -> 0` when `s` carries a
+    /// Taylor series about zero strain). `gap` is `eps* - e`, formed by the caller without
+    /// cancellation, for laws with a lock strain. The default divides `taut_tension(s phi)` by `s`,
+    /// which is singular at `s = 0`; laws meant for small-strain series override it.
+    fn taut_tension_scaled<D: Number>(&self, s: D, phi: D, gap: Option<D>) -> D {
+        let _ = gap;
+        self.taut_tension(s * phi) / s
+    }
+
+    /// `T(s phi)/s` on the buckled branch (see [`FiberLaw::taut_tension_scaled`]).
+    fn buckled_tension_scaled<D: Number>(&self, s: D, phi: D) -> D {
+        self.buckled_tension(s * phi) / s
+    }
 
     /// Strain energy `U(e) = int_0^e T` per `c0` (used to check the stress against `dW/dl`).
     fn energy<D: Number>(&self, e: D) -> D;
@@ -118,16 +126,20 @@ impl FiberLaw for PaperLaw {
         e / (g * g)
     }
 
-    fn taut_tension_with_gap<D: Number>(&self, e: D, gap: D) -> D {
-        if self.eps_star.is_infinite() {
-            return e;
-        }
-        let g = gap / self.eps_star;
-        e / (g * g)
-    }
-
     fn buckled_tension<D: Number>(&self, e: D) -> D {
         e * self.eta
+    }
+
+    fn taut_tension_scaled<D: Number>(&self, s: D, phi: D, gap: Option<D>) -> D {
+        if self.eps_star.is_infinite() {
+            return phi;
+        }
+        let g = gap.unwrap_or_else(|| -(s * phi) + self.eps_star) / self.eps_star;
+        phi / (g * g)
+    }
+
+    fn buckled_tension_scaled<D: Number>(&self, _s: D, phi: D) -> D {
+        phi * self.eta
     }
 
     fn energy<D: Number>(&self, e: D) -> D {
@@ -177,6 +189,12 @@ impl FiberLaw for LinearLaw {
     }
     fn buckled_tension<D: Number>(&self, e: D) -> D {
         e
+    }
+    fn taut_tension_scaled<D: Number>(&self, _s: D, phi: D, _gap: Option<D>) -> D {
+        phi
+    }
+    fn buckled_tension_scaled<D: Number>(&self, _s: D, phi: D) -> D {
+        phi
     }
     fn energy<D: Number>(&self, e: D) -> D {
         e * e * 0.5
@@ -251,12 +269,23 @@ mod tests {
     }
 
     #[test]
-    fn gap_form_agrees_with_plain_form() {
+    fn scaled_forms_agree_with_plain_form() {
         let law = PaperLaw::new(0.05, 0.3).unwrap();
-        let e = 0.123;
+        let (s, phi) = (0.5, 0.246);
+        let e = s * phi;
         approx::assert_relative_eq!(
-            law.taut_tension_with_gap(e, 0.3 - e),
+            law.taut_tension_scaled(s, phi, Some(0.3 - e)) * s,
             law.taut_tension(e),
+            max_relative = 1e-15
+        );
+        approx::assert_relative_eq!(
+            law.taut_tension_scaled(s, phi, None) * s,
+            law.taut_tension(e),
+            max_relative = 1e-15
+        );
+        approx::assert_relative_eq!(
+            law.buckled_tension_scaled(s, -phi) * s,
+            law.buckled_tension(-e),
             max_relative = 1e-15
         );
     }

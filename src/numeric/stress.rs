@@ -63,13 +63,22 @@ const MAP_FRACTION: f64 = 0.25;
 
 /// A diagonal deformation `F = diag(l1, l2)` carried through its strains `e_i = l_i - 1`, with
 /// `ln l2` beside them when `l2` is too small for `1 + e2` to hold its digits.
+///
+/// The strains are stored scaled, `e_i = s q_i`: ordinarily `s = 1`; with `s` a series variable
+/// about zero strain ([`Deformation::from_scaled_strains`]) the kernel returns the reduced
+/// integrals divided by `s`, which stay regular at `s = 0` (the small-stretch series of the
+/// asymptotic module use this).
 #[derive(Debug, Clone, Copy)]
 pub struct Deformation<D> {
+    s: D,
+    q1: D,
+    q2: D,
     e1: D,
     e2: D,
     l2: D,
-    big_e1: D,
-    big_e2: D,
+    /// `E_i / s` with `E_i = e_i (2 + e_i) = l_i^2 - 1`.
+    b1: D,
+    b2: D,
     ln_l2: Option<D>,
 }
 
@@ -77,11 +86,33 @@ impl<D: Number> Deformation<D> {
     /// From the principal strains `e1 = l1 - 1`, `e2 = l2 - 1` (each `> -1`).
     pub fn from_strains(e1: D, e2: D) -> Self {
         Self {
+            s: D::one(),
+            q1: e1,
+            q2: e2,
             e1,
             e2,
             l2: e2 + 1.0,
-            big_e1: e1 * (e1 + 2.0),
-            big_e2: e2 * (e2 + 2.0),
+            b1: e1 * (e1 + 2.0),
+            b2: e2 * (e2 + 2.0),
+            ln_l2: None,
+        }
+    }
+
+    /// From scaled strains `e_i = s q_i`. The reduced integrals of such a deformation are returned
+    /// divided by `s` (and the stresses likewise), so that they are regular as `s -> 0`: with `s`
+    /// a series variable (`numeric::taylor::Taylor`) this gives the expansion about zero strain.
+    pub fn from_scaled_strains(s: D, q1: D, q2: D) -> Self {
+        let e1 = s * q1;
+        let e2 = s * q2;
+        Self {
+            s,
+            q1,
+            q2,
+            e1,
+            e2,
+            l2: e2 + 1.0,
+            b1: q1 * (e1 + 2.0),
+            b2: q2 * (e2 + 2.0),
             ln_l2: None,
         }
     }
@@ -94,12 +125,16 @@ impl<D: Number> Deformation<D> {
     /// From `e1 = l1 - 1` and `ln l2`: valid for any `ln l2`, including stretches far below the
     /// smallest positive double (uniaxial stretch near the lock).
     pub fn from_strain_and_log_stretch(e1: D, ln_l2: D) -> Self {
+        let e2 = ln_l2.exp_m1();
         Self {
+            s: D::one(),
+            q1: e1,
+            q2: e2,
             e1,
-            e2: ln_l2.exp_m1(),
+            e2,
             l2: ln_l2.exp(),
-            big_e1: e1 * (e1 + 2.0),
-            big_e2: (ln_l2 * 2.0).exp_m1(),
+            b1: e1 * (e1 + 2.0),
+            b2: (ln_l2 * 2.0).exp_m1(),
             ln_l2: Some(ln_l2),
         }
     }
@@ -123,25 +158,29 @@ impl<D: Number> Deformation<D> {
     /// `pi/2` when every fiber is taut or the deformation is the identity, `0` when every fiber is
     /// buckled. Assumes `l1 >= l2`.
     pub fn crossover(&self) -> D {
-        if self.e1.re() <= 0.0 {
-            if self.e1.re() == 0.0 && self.e2.re() >= 0.0 {
+        let (q1, q2) = (self.q1.re(), self.q2.re());
+        if q1 <= 0.0 {
+            if q1 == 0.0 && q2 >= 0.0 {
                 return D::from(FRAC_PI_2);
             }
             return D::zero();
         }
-        if self.e2.re() >= 0.0 {
+        if q2 >= 0.0 {
             return D::from(FRAC_PI_2);
         }
-        self.big_e1.sqrt().atan2((-self.big_e2).sqrt())
+        self.b1.sqrt().atan2((-self.b2).sqrt())
     }
 
     fn swapped(&self) -> Self {
         Self {
+            s: self.s,
+            q1: self.q2,
+            q2: self.q1,
             e1: self.e2,
             e2: self.e1,
             l2: self.e1 + 1.0,
-            big_e1: self.big_e2,
-            big_e2: self.big_e1,
+            b1: self.b2,
+            b2: self.b1,
             ln_l2: None,
         }
     }
@@ -215,7 +254,7 @@ pub fn reduced_integrals<L: FiberLaw, D: Number>(
     def: &Deformation<D>,
 ) -> Result<ReducedIntegrals<D>, FiberError> {
     def.validate(law)?;
-    if def.e1.re() < def.e2.re() {
+    if def.q1.re() < def.q2.re() {
         let r = reduced_integrals_ordered(law, kernel, &def.swapped())?;
         return Ok(ReducedIntegrals {
             i11: r.i22,
@@ -287,7 +326,7 @@ pub fn energy_density<L: FiberLaw, D: Number>(
     def: &Deformation<D>,
 ) -> Result<D, FiberError> {
     def.validate(law)?;
-    let d = if def.e1.re() < def.e2.re() {
+    let d = if def.q1.re() < def.q2.re() {
         def.swapped()
     } else {
         *def
@@ -301,7 +340,7 @@ pub fn energy_density<L: FiberLaw, D: Number>(
         for &(x, wt) in rule {
             let a = mid + half * x;
             let (s, c) = a.sin_cos();
-            let big = d.big_e1 * c * c + d.big_e2 * s * s;
+            let big = (d.b1 * c * c + d.b2 * s * s) * d.s;
             let m = (big + 1.0).sqrt();
             let e = big / (m + 1.0);
             w += law.energy(e) * half * wt;
@@ -377,7 +416,7 @@ fn taut_side<L: FiberLaw, D: Number>(
         return (p11, p22);
     }
     let l1 = def.e1 + 1.0;
-    let diff = def.big_e1 - def.big_e2; // l1^2 - l2^2
+    let diff = def.b1 - def.b2; // (l1^2 - l2^2)/s
     let lock = law.lock_strain();
     let mut map = Map::Plain;
     if let Some(es) = lock {
@@ -393,14 +432,12 @@ fn taut_side<L: FiberLaw, D: Number>(
     for_each_node(a0, map, |a, w| {
         let (s, c) = a.sin_cos();
         let (s2, c2) = (s * s, c * c);
-        let big = def.big_e1 * c2 + def.big_e2 * s2;
-        let mm = big + 1.0;
+        let bb = def.b1 * c2 + def.b2 * s2; // (|m|^2 - 1)/s
+        let mm = bb * def.s + 1.0;
         let m = mm.sqrt();
-        let e = big / (m + 1.0);
-        let t = match gap0 {
-            Some(g0) => law.taut_tension_with_gap(e, g0 + diff * s2 / (l1 + m)),
-            None => law.taut_tension(e),
-        };
+        let phi = bb / (m + 1.0); // e/s
+        let gap = gap0.map(|g0| g0 + diff * def.s * s2 / (l1 + m));
+        let t = law.taut_tension_scaled(def.s, phi, gap);
         let f = match kernel {
             Kernel::Virial => t / m,
             Kernel::Unit => t / mm,
@@ -440,11 +477,10 @@ fn buckled_side<L: FiberLaw, D: Number>(
     for_each_node(b0, map, |b, w| {
         let (sb, cb) = b.sin_cos();
         let (c2, s2) = (sb * sb, cb * cb); // cos^2 a, sin^2 a
-        let big = def.big_e1 * c2 + def.big_e2 * s2;
-        let mm = big + 1.0;
+        let bb = def.b1 * c2 + def.b2 * s2;
+        let mm = bb * def.s + 1.0;
         let m = mm.sqrt();
-        let e = big / (m + 1.0);
-        let t = law.buckled_tension(e);
+        let t = law.buckled_tension_scaled(def.s, bb / (m + 1.0));
         let f = match kernel {
             Kernel::Virial => t / m,
             Kernel::Unit => t / mm,
@@ -490,6 +526,8 @@ fn buckled_closed_form<D: Number>(
         let jc = l2sq * c0 * c0 * c0 / 3.0 * carlson_rd(l2sq * s0 * s0, m0sq, l2sq);
         (js, jc)
     };
+    // The closed forms are of the unscaled integrals; the kernel returns them divided by s.
+    let eta = def.s.recip() * eta;
     match kernel {
         Kernel::Virial => Ok(((int_c2 - jc) * eta, (int_s2 - js) * eta)),
         Kernel::Unit => {
