@@ -518,13 +518,15 @@ def newton_root(law, e1, x0, rtol, ratio, lo=None, hi=None, maxit=200):
         else:
             return x
         xn = x - g / gp
+        if abs(xn - x) <= rtol * abs(x):
+            # converged; checked before the bracket test because a step below the working
+            # resolution rounds xn onto x, which is a bracket end
+            return xn
         if xn >= hi or (lo is not None and xn <= lo):
             if lo is not None:
                 xn = (lo + hi) / 2
             else:  # overshoot to the right cannot happen without lo; guard anyway
                 xn = 2 * x
-        if abs(xn - x) <= rtol * abs(xn):
-            return xn
         x = xn
     raise RuntimeError("Newton did not converge")
 

@@ -28,6 +28,45 @@ enum Command {
     },
     /// Uniaxial stretch with traction-free sides: one point or a sweep.
     Uniaxial(UniaxialArgs),
+    /// A contracting cell in an infinite sheet or a bounded disc.
+    Cell(CellArgs),
+}
+
+#[derive(Args, Debug)]
+#[command(group(clap::ArgGroup::new("load").required(true).args(["contraction", "traction", "curve"])))]
+struct CellArgs {
+    #[command(flatten)]
+    law: LawArgs,
+    /// Cell contraction uc/Rc, in (0, 1).
+    #[arg(long, value_parser = parse_unit_open, allow_negative_numbers = true)]
+    contraction: Option<f64>,
+    /// Boundary traction Sigma_rr(Rc) > 0 (the cell pulls).
+    #[arg(long, value_parser = parse_positive, allow_negative_numbers = true)]
+    traction: Option<f64>,
+    /// Traction-contraction curve: N contractions spread over (0, --max-contraction].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    curve: Option<u32>,
+    /// Largest contraction of --curve, in (0, 1) (default 0.3).
+    #[arg(long = "max-contraction", value_parser = parse_unit_open, default_value = "0.3", allow_negative_numbers = true)]
+    max_contraction: f64,
+    /// Fixed outer boundary at R_out/Rc > 1 (omitted: infinite sheet).
+    #[arg(long, value_parser = parse_outer, allow_negative_numbers = true)]
+    outer: Option<f64>,
+    /// Number of field samples, log-spaced in R/Rc over [1, r-max].
+    #[arg(long, default_value_t = 50, value_parser = clap::value_parser!(u32).range(0..=100_000))]
+    points: u32,
+    /// Farthest field sample R/Rc, >= 1.
+    #[arg(long = "r-max", default_value = "100", value_parser = parse_r_max, allow_negative_numbers = true)]
+    r_max: f64,
+    /// Infinite sheet: radius R/Rc of the far-field start.
+    #[arg(long = "far-start", default_value = "1e5", value_parser = parse_far_start, allow_negative_numbers = true)]
+    far_start: f64,
+    /// Output format.
+    #[arg(long, value_enum)]
+    format: Option<Format>,
+    /// Print one JSON document (same as --format json).
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Args, Debug, Clone)]
@@ -117,6 +156,30 @@ fn parse_unit_open(s: &str) -> Result<f64, String> {
     let v = parse_f64(s)?;
     if v.is_nan() || v <= 0.0 || v >= 1.0 {
         return Err("must be a number in (0, 1)".into());
+    }
+    Ok(v)
+}
+
+fn parse_outer(s: &str) -> Result<f64, String> {
+    let v = parse_f64(s)?;
+    if !v.is_finite() || v <= 1.0 {
+        return Err("must be a finite number > 1 (R_out/Rc)".into());
+    }
+    Ok(v)
+}
+
+fn parse_r_max(s: &str) -> Result<f64, String> {
+    let v = parse_f64(s)?;
+    if !v.is_finite() || v < 1.0 {
+        return Err("must be a finite number >= 1".into());
+    }
+    Ok(v)
+}
+
+fn parse_far_start(s: &str) -> Result<f64, String> {
+    let v = parse_f64(s)?;
+    if !v.is_finite() || v <= 10.0 {
+        return Err("must be a finite number > 10".into());
     }
     Ok(v)
 }
@@ -235,7 +298,53 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
             Ok(())
         }
         Command::Uniaxial(args) => uniaxial(args, out),
+        Command::Cell(args) => cell(args, out),
     }
+}
+
+fn cell(args: CellArgs, out: &mut String) -> Result<(), UserError> {
+    use fibernet::numeric::cell::{solve_cell, traction_curve, CellLoad, CellOptions, Outer};
+    let law = args.law.law()?;
+    let kernel = args.law.kernel();
+    let format = if args.json { Format::Json } else { args.format.unwrap_or(Format::Table) };
+    let outer = match args.outer {
+        Some(r) => Outer::Fixed(r),
+        None => Outer::Infinite,
+    };
+    if let (Some(r), true) = (args.outer, args.r_max > args.outer.unwrap_or(f64::INFINITY)) {
+        return Err(UserError(format!("--r-max must be in [1, --outer = {r}], got {}", args.r_max)));
+    }
+    if outer == Outer::Infinite && args.r_max * 10.0 > args.far_start {
+        return Err(UserError(format!(
+            "--r-max must be below --far-start/10 = {}, got {}",
+            args.far_start / 10.0,
+            args.r_max
+        )));
+    }
+    let opts = CellOptions {
+        far_start: args.far_start,
+        points: args.points as usize,
+        r_max: args.r_max,
+        ..CellOptions::default()
+    };
+    if let Some(m) = args.curve {
+        if args.outer.is_some() {
+            return Err(UserError("--curve is for the infinite sheet; drop --outer".into()));
+        }
+        let us: Vec<f64> = (1..=m).map(|i| args.max_contraction * i as f64 / m as f64).collect();
+        let sols = traction_curve(&law, kernel, &us, &opts)?;
+        let recs: Vec<Record> = sols.iter().map(output::cell_boundary_record).collect();
+        out.push_str(&output::render_many(&recs, format, "points"));
+        return Ok(());
+    }
+    let load = match (args.contraction, args.traction) {
+        (Some(u), _) => CellLoad::Contraction(u),
+        (None, Some(t)) => CellLoad::Traction(t),
+        _ => unreachable!("clap requires one of --contraction, --traction, --curve"),
+    };
+    let sol = solve_cell(&law, kernel, load, outer, &opts)?;
+    out.push_str(&output::render_cell(&sol, format));
+    Ok(())
 }
 
 fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {

@@ -2,6 +2,7 @@
 //! logarithm beside them), CSV and readable tables.
 
 use clap::ValueEnum;
+use fibernet::numeric::cell::CellSolution;
 use fibernet::numeric::uniaxial::UniaxialPoint;
 use serde_json::{Map, Value};
 
@@ -186,4 +187,73 @@ pub fn uniaxial_record(p: &UniaxialPoint) -> Record {
     r.num_logged("e_tangent", p.e_tangent, p.ln_e_tangent);
     r.num("ln_e_tangent", p.ln_e_tangent);
     r
+}
+
+/// The boundary values of a cell solution (INTERFACE.md `cell`, without `fields`).
+pub fn cell_boundary_record(c: &CellSolution) -> Record {
+    let mut r = Record::new();
+    r.opt("n", c.n);
+    r.num("lambda_r_c", c.lambda_r_c());
+    r.num("lambda_phi_c", c.lambda_phi_c());
+    r.num("k_c", c.k_c());
+    r.num("s_c", c.s_c());
+    r.num("rho_c", c.rho_c());
+    r.num("fb_c", c.fb_c());
+    r.num("traction", c.traction);
+    r.num("contraction", c.contraction);
+    r.opt("amplitude", c.amplitude);
+    r
+}
+
+/// A cell solution: boundary values and the fields.
+pub fn render_cell(c: &CellSolution, f: Format) -> String {
+    let head = cell_boundary_record(c);
+    let f_ = &c.fields;
+    let cols: [(&'static str, &Vec<f64>); 14] = [
+        ("r", &f_.r),
+        ("u", &f_.u),
+        ("lambda_r", &f_.lambda_r),
+        ("lambda_phi", &f_.lambda_phi),
+        ("k", &f_.k),
+        ("s", &f_.s),
+        ("rho", &f_.rho),
+        ("fb", &f_.fb),
+        ("alpha0", &f_.alpha0),
+        ("sigma_rr", &f_.sigma_rr),
+        ("sigma_pp", &f_.sigma_pp),
+        ("c_rr", &f_.c_rr),
+        ("c_pp", &f_.c_pp),
+        ("local_exponent", &f_.local_exponent),
+    ];
+    let rows: Vec<Record> = (0..f_.r.len())
+        .map(|i| {
+            let mut r = Record::new();
+            for (k, v) in &cols {
+                r.num(k, v[i]);
+            }
+            r
+        })
+        .collect();
+    match f {
+        Format::Json => {
+            let mut v = head.to_value();
+            let mut fields = Map::new();
+            for (k, col) in &cols {
+                fields.insert((*k).to_string(), Value::Array(col.iter().map(|&x| number(x)).collect()));
+            }
+            v.as_object_mut().expect("object").insert("fields".into(), Value::Object(fields));
+            let mut s = serde_json::to_string_pretty(&v).expect("json");
+            s.push('\n');
+            s
+        }
+        Format::Csv => render_many(&rows, Format::Csv, ""),
+        Format::Table => {
+            let mut s = head.to_table();
+            if !rows.is_empty() {
+                s.push('\n');
+                s.push_str(&render_many(&rows, Format::Table, ""));
+            }
+            s
+        }
+    }
 }

@@ -533,7 +533,11 @@ fn solve_infinite<L: FiberLaw>(
         }
         let j = j.max(1);
         let (s_prev, y_prev) = (xs[j - 1], ys[j - 1]);
-        let (s_star, y_star) = locate_event(law, kernel, load, s_prev, y_prev, xs[j] - s_prev, opts.rtol)?;
+        let (s_star, mut y_star) = locate_event(law, kernel, load, s_prev, y_prev, xs[j] - s_prev, opts.rtol)?;
+        if let CellLoad::Contraction(u) = load {
+            // The event equation is ep = -uc; it is solved to ~1e-15: state it exactly.
+            y_star[0] = -u;
+        }
         let bnd = point(law, kernel, 1.0, y_star[0], y_star[1])?;
         // u/Rc = ep R/Rc with R/Rc = exp(s - s*): at the start -eps0 exp(-s*) = -A exp(-s*)^-n.
         let amplitude = eps0 * (-s_star * (n + 1.0)).exp();
