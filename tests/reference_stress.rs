@@ -4,9 +4,9 @@
 //! (issue 2, item 4).
 
 mod common;
-use common::{load, num, rel, STRESS_RTOL};
-use fibernet::numeric::stress::{reduced_integrals, stress, Deformation, Kernel};
+use common::{STRESS_RTOL, load, num, rel};
 use fibernet::PaperLaw;
+use fibernet::numeric::stress::{Deformation, Kernel, reduced_integrals, stress};
 
 #[test]
 fn reduced_integrals_and_stresses_match_reference() {
@@ -35,7 +35,14 @@ fn reduced_integrals_and_stresses_match_reference() {
         for (name, got, want) in [("i11", r.i11, i11), ("i22", r.i22, i22)] {
             let err = rel(got, want);
             if err > worst.0 {
-                worst = (err, format!("{name} eta={eta} es={es} e1={e1} {:?} {:?}: {got} vs {want}", num(c, "e2"), num(c, "ln_l2")));
+                worst = (
+                    err,
+                    format!(
+                        "{name} eta={eta} es={es} e1={e1} {:?} {:?}: {got} vs {want}",
+                        num(c, "e2"),
+                        num(c, "ln_l2")
+                    ),
+                );
             }
         }
         if let (Some(s11), Some(s22)) = (num(c, "sigma11"), num(c, "sigma22")) {
@@ -45,5 +52,10 @@ fn reduced_integrals_and_stresses_match_reference() {
         }
     }
     eprintln!("WORST {:e} {}", worst.0, worst.1);
-    assert!(worst.0 < STRESS_RTOL, "worst relative error {:e}: {}", worst.0, worst.1);
+    assert!(
+        worst.0 < STRESS_RTOL,
+        "worst relative error {:e}: {}",
+        worst.0,
+        worst.1
+    );
 }

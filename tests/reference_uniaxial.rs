@@ -2,8 +2,8 @@
 //! tests/data/uniaxial_reference.json), from small stretch to X = 0.99999 where lx ~ 1e-202.
 
 mod common;
-use common::{load, num, rel, UNIAXIAL_RTOL};
-use fibernet::numeric::uniaxial::{solve_uniaxial, UniaxialInput};
+use common::{UNIAXIAL_RTOL, load, num, rel};
+use fibernet::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
 use fibernet::{Kernel, PaperLaw};
 
 #[test]
@@ -25,19 +25,37 @@ fn uniaxial_points_match_reference() {
             ("alpha0", p.alpha0, num(c, "alpha0").unwrap()),
             ("fb", p.fb, num(c, "fb").unwrap()),
             ("ln_sigma_zz", p.ln_sigma_zz, num(c, "ln_sigma_zz").unwrap()),
-            ("ln_e_tangent", p.ln_e_tangent, num(c, "ln_e_tangent").unwrap()),
+            (
+                "ln_e_tangent",
+                p.ln_e_tangent,
+                num(c, "ln_e_tangent").unwrap(),
+            ),
         ];
         for (name, got, want) in checks {
-            worst.push((rel(got, want), format!("{name} eta={eta} es={es} e1={e1}: {got} vs {want}")));
+            worst.push((
+                rel(got, want),
+                format!("{name} eta={eta} es={es} e1={e1}: {got} vs {want}"),
+            ));
         }
         if let Some(lx) = num(c, "lx") {
-            worst.push((rel(p.lambda_x, lx), format!("lx eta={eta} es={es} e1={e1}: {} vs {lx}", p.lambda_x)));
+            worst.push((
+                rel(p.lambda_x, lx),
+                format!("lx eta={eta} es={es} e1={e1}: {} vs {lx}", p.lambda_x),
+            ));
         }
         if let Some(s) = num(c, "sigma_zz") {
-            worst.push((rel(p.sigma_zz, s), format!("sigma_zz eta={eta} es={es} e1={e1}")));
+            worst.push((
+                rel(p.sigma_zz, s),
+                format!("sigma_zz eta={eta} es={es} e1={e1}"),
+            ));
         }
     }
     worst.sort_by(|a, b| b.0.total_cmp(&a.0));
     eprintln!("WORST {:e} {}", worst[0].0, worst[0].1);
-    assert!(worst[0].0 < UNIAXIAL_RTOL, "worst: {:e} {}", worst[0].0, worst[0].1);
+    assert!(
+        worst[0].0 < UNIAXIAL_RTOL,
+        "worst: {:e} {}",
+        worst[0].0,
+        worst[0].1
+    );
 }

@@ -303,16 +303,23 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
 }
 
 fn cell(args: CellArgs, out: &mut String) -> Result<(), UserError> {
-    use fibernet::numeric::cell::{solve_cell, traction_curve, CellLoad, CellOptions, Outer};
+    use fibernet::numeric::cell::{CellLoad, CellOptions, Outer, solve_cell, traction_curve};
     let law = args.law.law()?;
     let kernel = args.law.kernel();
-    let format = if args.json { Format::Json } else { args.format.unwrap_or(Format::Table) };
+    let format = if args.json {
+        Format::Json
+    } else {
+        args.format.unwrap_or(Format::Table)
+    };
     let outer = match args.outer {
         Some(r) => Outer::Fixed(r),
         None => Outer::Infinite,
     };
     if let (Some(r), true) = (args.outer, args.r_max > args.outer.unwrap_or(f64::INFINITY)) {
-        return Err(UserError(format!("--r-max must be in [1, --outer = {r}], got {}", args.r_max)));
+        return Err(UserError(format!(
+            "--r-max must be in [1, --outer = {r}], got {}",
+            args.r_max
+        )));
     }
     if outer == Outer::Infinite && args.r_max * 10.0 > args.far_start {
         return Err(UserError(format!(
@@ -329,9 +336,13 @@ fn cell(args: CellArgs, out: &mut String) -> Result<(), UserError> {
     };
     if let Some(m) = args.curve {
         if args.outer.is_some() {
-            return Err(UserError("--curve is for the infinite sheet; drop --outer".into()));
+            return Err(UserError(
+                "--curve is for the infinite sheet; drop --outer".into(),
+            ));
         }
-        let us: Vec<f64> = (1..=m).map(|i| args.max_contraction * i as f64 / m as f64).collect();
+        let us: Vec<f64> = (1..=m)
+            .map(|i| args.max_contraction * i as f64 / m as f64)
+            .collect();
         let sols = traction_curve(&law, kernel, &us, &opts)?;
         let recs: Vec<Record> = sols.iter().map(output::cell_boundary_record).collect();
         out.push_str(&output::render_many(&recs, format, "points"));

@@ -209,7 +209,7 @@ pub fn cell_boundary_record(c: &CellSolution) -> Record {
 pub fn render_cell(c: &CellSolution, f: Format) -> String {
     let head = cell_boundary_record(c);
     let f_ = &c.fields;
-    let cols: [(&'static str, &Vec<f64>); 14] = [
+    let cols: [(&'static str, &Vec<f64>); 15] = [
         ("r", &f_.r),
         ("u", &f_.u),
         ("lambda_r", &f_.lambda_r),
@@ -217,6 +217,7 @@ pub fn render_cell(c: &CellSolution, f: Format) -> String {
         ("k", &f_.k),
         ("s", &f_.s),
         ("rho", &f_.rho),
+        ("rho_excess", &f_.rho_excess),
         ("fb", &f_.fb),
         ("alpha0", &f_.alpha0),
         ("sigma_rr", &f_.sigma_rr),
@@ -239,9 +240,14 @@ pub fn render_cell(c: &CellSolution, f: Format) -> String {
             let mut v = head.to_value();
             let mut fields = Map::new();
             for (k, col) in &cols {
-                fields.insert((*k).to_string(), Value::Array(col.iter().map(|&x| number(x)).collect()));
+                fields.insert(
+                    (*k).to_string(),
+                    Value::Array(col.iter().map(|&x| number(x)).collect()),
+                );
             }
-            v.as_object_mut().expect("object").insert("fields".into(), Value::Object(fields));
+            v.as_object_mut()
+                .expect("object")
+                .insert("fields".into(), Value::Object(fields));
             let mut s = serde_json::to_string_pretty(&v).expect("json");
             s.push('\n');
             s

@@ -28,13 +28,14 @@
 //!
 //! The integrator is `ode_solvers::Dop853` (Dormand–Prince 8(5,3)) at `rtol = 1e-13`.
 
+use crate::Number;
 use crate::analytic::far_field;
+use crate::asymptotic::far_field::far_field_curve;
 use crate::asymptotic::small_strain::effective_eta;
 use crate::error::FiberError;
 use crate::law::FiberLaw;
-use crate::numeric::roots::{newton_bracketed, newton_in_bracket, Tolerance};
-use crate::numeric::stress::{stress, Deformation, Kernel};
-use crate::Number;
+use crate::numeric::roots::{Tolerance, newton_bracketed, newton_in_bracket};
+use crate::numeric::stress::{Deformation, Kernel, stress};
 use nalgebra::{Const, U1};
 use num_dual::{Dual64, DualVec};
 use ode_solvers::{Dop853, OutputType, System, Vector2, Vector4};
@@ -101,6 +102,8 @@ pub struct CellFields {
     pub s: Vec<f64>,
     /// Density ratio `rho/rho0`.
     pub rho: Vec<f64>,
+    /// Density excess `rho/rho0 - 1 = -(er + ep + er ep)/(lr lp)`, without cancellation.
+    pub rho_excess: Vec<f64>,
     /// Buckled fraction.
     pub fb: Vec<f64>,
     /// Crossover angle from the radial direction.
@@ -192,7 +195,12 @@ struct Local<D> {
     spp_lp: D,
 }
 
-fn local<L: FiberLaw, D: Number>(law: &L, kernel: Kernel, ep: D, er: D) -> Result<Local<D>, FiberError> {
+fn local<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    ep: D,
+    er: D,
+) -> Result<Local<D>, FiberError> {
     type V<D> = DualVec<D, Const<2>>;
     let r = V::<D>::from_re(er).derivative(0);
     let p = V::<D>::from_re(ep).derivative(1);
@@ -213,7 +221,12 @@ fn local<L: FiberLaw, D: Number>(law: &L, kernel: Kernel, ep: D, er: D) -> Resul
 }
 
 /// Right-hand side `(dep/ds, der/ds)` of the autonomous system (module docs).
-fn rhs<L: FiberLaw, D: Number>(law: &L, kernel: Kernel, ep: D, er: D) -> Result<[D; 2], FiberError> {
+fn rhs<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    ep: D,
+    er: D,
+) -> Result<[D; 2], FiberError> {
     let l = local(law, kernel, ep, er)?;
     let lr = er + 1.0;
     let lp = ep + 1.0;
@@ -222,13 +235,16 @@ fn rhs<L: FiberLaw, D: Number>(law: &L, kernel: Kernel, ep: D, er: D) -> Result<
     Ok([dep, der])
 }
 
+/// A predicate on the state that stops the integration.
+type StopFn<'a> = Box<dyn FnMut(&[f64]) -> bool + 'a>;
+
 /// The ODE system for ode_solvers: the 2-state flow, or the 4-state flow with its variational
 /// equation. A kernel error is stored and stops the integration.
 struct Flow<'a, L> {
     law: &'a L,
     kernel: Kernel,
     error: RefCell<Option<FiberError>>,
-    stop: Option<Box<dyn FnMut(&[f64]) -> bool + 'a>>,
+    stop: Option<StopFn<'a>>,
 }
 
 impl<L: FiberLaw> Flow<'_, L> {
@@ -303,7 +319,7 @@ fn integrate2<'a, L: FiberLaw>(
     s1: f64,
     y0: [f64; 2],
     rtol: f64,
-    stop: Option<Box<dyn FnMut(&[f64]) -> bool + 'a>>,
+    stop: Option<StopFn<'a>>,
 ) -> Result<(Vec<f64>, Vec<[f64; 2]>), FiberError> {
     let flow = Flow {
         law,
@@ -323,7 +339,14 @@ fn integrate2<'a, L: FiberLaw>(
 }
 
 /// Like [`integrate2`] but returns the final state only, and reports a kernel error.
-fn flow_to<L: FiberLaw>(law: &L, kernel: Kernel, s0: f64, s1: f64, y0: [f64; 2], rtol: f64) -> Result<[f64; 2], FiberError> {
+fn flow_to<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    s0: f64,
+    s1: f64,
+    y0: [f64; 2],
+    rtol: f64,
+) -> Result<[f64; 2], FiberError> {
     let flow = Flow {
         law,
         kernel,
@@ -343,7 +366,13 @@ fn flow_to<L: FiberLaw>(law: &L, kernel: Kernel, s0: f64, s1: f64, y0: [f64; 2],
     Ok([last[0], last[1]])
 }
 
-fn point<L: FiberLaw>(law: &L, kernel: Kernel, r: f64, ep: f64, er: f64) -> Result<CellPoint, FiberError> {
+fn point<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    r: f64,
+    ep: f64,
+    er: f64,
+) -> Result<CellPoint, FiberError> {
     let l = local(law, kernel, ep, er)?;
     let alpha0 = Deformation::from_strains(er, ep).crossover();
     Ok(CellPoint {
@@ -444,7 +473,10 @@ pub fn traction_curve<L: FiberLaw>(
     contractions: &[f64],
     opts: &CellOptions,
 ) -> Result<Vec<CellSolution>, FiberError> {
-    let loads: Vec<CellLoad> = contractions.iter().map(|&u| CellLoad::Contraction(u)).collect();
+    let loads: Vec<CellLoad> = contractions
+        .iter()
+        .map(|&u| CellLoad::Contraction(u))
+        .collect();
     for l in &loads {
         validate(*l, Outer::Infinite, opts)?;
     }
@@ -452,7 +484,12 @@ pub fn traction_curve<L: FiberLaw>(
     solve_infinite(law, kernel, &loads, &o)
 }
 
-fn event_value<L: FiberLaw>(law: &L, kernel: Kernel, load: CellLoad, y: [f64; 2]) -> Result<f64, FiberError> {
+fn event_value<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    load: CellLoad,
+    y: [f64; 2],
+) -> Result<f64, FiberError> {
     Ok(match load {
         CellLoad::Contraction(u) => -y[0] - u,
         CellLoad::Traction(t) => local(law, kernel, y[0], y[1])?.srr - t,
@@ -460,7 +497,12 @@ fn event_value<L: FiberLaw>(law: &L, kernel: Kernel, load: CellLoad, y: [f64; 2]
 }
 
 /// Derivative of the event function along the flow, `dg/ds`.
-fn event_rate<L: FiberLaw>(law: &L, kernel: Kernel, load: CellLoad, y: [f64; 2]) -> Result<f64, FiberError> {
+fn event_rate<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    load: CellLoad,
+    y: [f64; 2],
+) -> Result<f64, FiberError> {
     let [dep, der] = rhs(law, kernel, y[0], y[1])?;
     Ok(match load {
         CellLoad::Contraction(_) => -dep,
@@ -477,9 +519,10 @@ fn solve_infinite<L: FiberLaw>(
     loads: &[CellLoad],
     opts: &CellOptions,
 ) -> Result<Vec<CellSolution>, FiberError> {
-    let n = far_field::exponent(effective_eta(law))?;
-    // Start on the far-field power law where the linear solution of the largest load reaches
-    // R/Rc = far_start: ep = -eps0, er = n eps0.
+    // Start on the far-field invariant curve er = n eps + h eps^2 (asymptotic::far_field), where
+    // the linear solution of the largest load reaches R/Rc = far_start.
+    let curve = far_field_curve(law, kernel)?;
+    let n = curve.n;
     let u_scale = loads
         .iter()
         .map(|l| match *l {
@@ -488,7 +531,7 @@ fn solve_infinite<L: FiberLaw>(
         })
         .fold(0.0f64, f64::max);
     let eps0 = u_scale * opts.far_start.powf(-(n + 1.0));
-    let y0 = [-eps0, n * eps0];
+    let y0 = curve.state(eps0);
     // Integrate inward (decreasing s) from s = 0 until every event has been passed.
     let mut order: Vec<usize> = (0..loads.len()).collect();
     let key = |l: &CellLoad| match *l {
@@ -499,22 +542,33 @@ fn solve_infinite<L: FiberLaw>(
     let last_load = loads[*order.last().expect("at least one load")];
     let s_end = -(opts.far_start.ln() * 3.0 + 50.0);
     let stop_law = law;
-    let stop: Box<dyn FnMut(&[f64]) -> bool + '_> = Box::new(move |y: &[f64]| {
+    let stop: StopFn<'_> = Box::new(move |y: &[f64]| {
         event_value(stop_law, kernel, last_load, [y[0], y[1]]).is_ok_and(|g| g >= 0.0)
     });
     let (xs, ys) = integrate2(law, kernel, 0.0, s_end, y0, opts.rtol, Some(stop))?;
     // Re-raise a kernel error met on the way (the lock, or r <= 0), naming where it happened.
     let last = *ys.last().ok_or_else(|| integration_error("no output"))?;
-    if event_value(law, kernel, last_load, last).is_err() || event_value(law, kernel, last_load, last)? < 0.0 {
+    if event_value(law, kernel, last_load, last).is_err()
+        || event_value(law, kernel, last_load, last)? < 0.0
+    {
         let reason = match rhs(law, kernel, last[0], last[1]) {
             Err(e) => return Err(e),
             Ok(_) => match last_load {
-                CellLoad::Traction(t) => format!("the traction {t} is not reached before the cell boundary collapses"),
+                CellLoad::Traction(t) => {
+                    format!("the traction {t} is not reached before the cell boundary collapses")
+                }
                 CellLoad::Contraction(u) => format!("the contraction {u} is not reached"),
             },
         };
         // A fiber may lock just past the last accepted step: probe it.
-        let probe = flow_to(law, kernel, *xs.last().unwrap(), xs.last().unwrap() - 1e-3, last, opts.rtol);
+        let probe = flow_to(
+            law,
+            kernel,
+            *xs.last().unwrap(),
+            xs.last().unwrap() - 1e-3,
+            last,
+            opts.rtol,
+        );
         if let Err(e @ FiberError::BeyondLock { .. }) = probe {
             return Err(e);
         }
@@ -533,14 +587,17 @@ fn solve_infinite<L: FiberLaw>(
         }
         let j = j.max(1);
         let (s_prev, y_prev) = (xs[j - 1], ys[j - 1]);
-        let (s_star, mut y_star) = locate_event(law, kernel, load, s_prev, y_prev, xs[j] - s_prev, opts.rtol)?;
+        let (s_star, mut y_star) =
+            locate_event(law, kernel, load, s_prev, y_prev, xs[j] - s_prev, opts.rtol)?;
         if let CellLoad::Contraction(u) = load {
             // The event equation is ep = -uc; it is solved to ~1e-15: state it exactly.
             y_star[0] = -u;
         }
         let bnd = point(law, kernel, 1.0, y_star[0], y_star[1])?;
-        // u/Rc = ep R/Rc with R/Rc = exp(s - s*): at the start -eps0 exp(-s*) = -A exp(-s*)^-n.
-        let amplitude = eps0 * (-s_star * (n + 1.0)).exp();
+        // u/Rc = ep R/Rc with R/Rc = exp(s - s*). On the invariant curve d ln(eps)/ds =
+        // -(n+1) - h eps, so eps = A (R/Rc)^-(n+1) exp(h eps/(n+1)) + O(eps^3): from the start,
+        // A = eps0 exp(-(n+1) s*) exp(-h eps0/(n+1)).
+        let amplitude = eps0 * (-s_star * (n + 1.0) - curve.h * eps0 / (n + 1.0)).exp();
         let fields = if opts.points > 0 {
             sample_fields(law, kernel, s_star, 0.0, y0, opts)?
         } else {
@@ -555,7 +612,10 @@ fn solve_infinite<L: FiberLaw>(
             fields,
         });
     }
-    Ok(sols.into_iter().map(|s| s.expect("every load solved")).collect())
+    Ok(sols
+        .into_iter()
+        .map(|s| s.expect("every load solved"))
+        .collect())
 }
 
 /// Newton on the length `h` of a last step from `(s_prev, y_prev)` so that the event function
@@ -574,12 +634,33 @@ fn locate_event<L: FiberLaw>(
         return Ok((s_prev, y_prev));
     }
     let f = |h: f64, _: bool| -> Result<(f64, f64), FiberError> {
-        let y = if h == 0.0 { y_prev } else { flow_to(law, kernel, s_prev, s_prev + h, y_prev, rtol)? };
-        Ok((event_value(law, kernel, load, y)?, event_rate(law, kernel, load, y)?))
+        let y = if h == 0.0 {
+            y_prev
+        } else {
+            flow_to(law, kernel, s_prev, s_prev + h, y_prev, rtol)?
+        };
+        Ok((
+            event_value(law, kernel, load, y)?,
+            event_rate(law, kernel, load, y)?,
+        ))
     };
     // h runs from 0 (g < 0) to h0 (g >= 0); h0 < 0 for inward integration.
-    let h = newton_bracketed(f, 0.5 * h0, 0.0, h0, Tolerance { abs: 1e-15, rel: 1e-15 }, "cell event")?;
-    let y = if h == 0.0 { y_prev } else { flow_to(law, kernel, s_prev, s_prev + h, y_prev, rtol)? };
+    let h = newton_bracketed(
+        f,
+        0.5 * h0,
+        0.0,
+        h0,
+        Tolerance {
+            abs: 1e-15,
+            rel: 1e-15,
+        },
+        "cell event",
+    )?;
+    let y = if h == 0.0 {
+        y_prev
+    } else {
+        flow_to(law, kernel, s_prev, s_prev + h, y_prev, rtol)?
+    };
     Ok((s_prev + h, y))
 }
 
@@ -596,7 +677,13 @@ fn sample_fields<L: FiberLaw>(
     let m = opts.points;
     let ln_max = opts.r_max.ln();
     let mut radii: Vec<f64> = (0..m)
-        .map(|i| if m == 1 { 0.0 } else { ln_max * i as f64 / (m - 1) as f64 })
+        .map(|i| {
+            if m == 1 {
+                0.0
+            } else {
+                ln_max * i as f64 / (m - 1) as f64
+            }
+        })
         .collect();
     radii.reverse(); // outermost first: the integration runs inward
     if s_star + radii[0] > s0 {
@@ -634,6 +721,7 @@ fn fields_from(pts: &[CellPoint]) -> CellFields {
         // S = (k-1)/(k+1) = (er - ep)/(2 + er + ep) without cancellation.
         f.s.push((p.er - p.ep) / (2.0 + p.er + p.ep));
         f.rho.push(1.0 / (lr * lp));
+        f.rho_excess.push(-(p.er + p.ep + p.er * p.ep) / (lr * lp));
         f.fb.push(1.0 - FRAC_2_PI * p.alpha0);
         f.alpha0.push(p.alpha0);
         f.sigma_rr.push(p.sigma_rr);
@@ -706,9 +794,9 @@ fn solve_bounded<L: FiberLaw>(
     let past = |sigma: f64| -> Result<(bool, f64), FiberError> {
         match value(sigma) {
             Ok(g) => Ok((g >= 0.0, g)),
-            Err(FiberError::NoConvergence { .. }) | Err(FiberError::BeyondLock { .. }) | Err(FiberError::NonPositiveStretch { .. }) => {
-                Ok((true, f64::NAN))
-            }
+            Err(FiberError::NoConvergence { .. })
+            | Err(FiberError::BeyondLock { .. })
+            | Err(FiberError::NonPositiveStretch { .. }) => Ok((true, f64::NAN)),
             Err(e) => Err(e),
         }
     };
@@ -764,7 +852,10 @@ fn solve_bounded<L: FiberLaw>(
         x0,
         (lo, glo),
         (hi, ghi),
-        Tolerance { abs: 1e-300, rel: 1e-14 },
+        Tolerance {
+            abs: 1e-300,
+            rel: 1e-14,
+        },
         "cell (bounded disc)",
     )?;
     let y = shoot(sigma)?;
@@ -788,4 +879,3 @@ fn solve_bounded<L: FiberLaw>(
         fields,
     })
 }
-
