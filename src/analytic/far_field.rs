@@ -19,7 +19,7 @@ use crate::analytic::small_strain::{cone_moduli, lift_root};
 use crate::error::FiberError;
 use crate::numeric::roots::{Tolerance, newton_bracketed};
 use num_dual::{Dual, Dual64, first_derivative};
-use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI};
+use std::f64::consts::{FRAC_2_PI, FRAC_PI_2};
 
 /// The far-field condition `h(a0) = sin^4 a0 C_rrrr - cos^4 a0 C_pppp` (module docs).
 pub fn far_field_residual<D: Number>(eta: D, a0: D) -> D {
@@ -29,7 +29,8 @@ pub fn far_field_residual<D: Number>(eta: D, a0: D) -> D {
 }
 
 /// Far-field crossover angle `alpha0_far(eta) = atan(sqrt n)`, by safeguarded Newton from the
-/// `eta -> 0` law, lifted to dual numbers by implicit differentiation.
+/// `eta -> 0` or `eta -> 1` law ([`crate::asymptotic::eta_laws::alpha0_far_start`]), lifted to
+/// dual numbers by implicit differentiation.
 ///
 /// # Errors
 /// [`FiberError::EtaOutOfRange`] for `eta` outside `(0, 1]`.
@@ -38,8 +39,7 @@ pub fn alpha0_far<D: Number>(eta: D) -> Result<D, FiberError> {
     if e.is_nan() || e <= 0.0 || e > 1.0 {
         return Err(FiberError::EtaOutOfRange { eta: e });
     }
-    let n_guess = (15.0 * PI * e / 64.0).powf(0.4).min(1.0);
-    let guess = n_guess.sqrt().atan();
+    let guess = crate::asymptotic::eta_laws::alpha0_far_start(e);
     let f = |a: f64, _: bool| {
         Ok(first_derivative(
             |x: Dual64| far_field_residual(Dual64::from(e), x),

@@ -102,15 +102,16 @@ fn check_eta(eta: f64) -> Result<(), FiberError> {
 }
 
 /// Small-strain crossover angle `alpha0_c(eta)`, the root of [`nu_c_residual`] in `(0, pi/2)`,
-/// solved by safeguarded Newton from the `eta -> 0` law `a0^5 = 45 pi eta/32` and lifted to dual
-/// numbers by implicit differentiation (so `d alpha0_c/d eta` is exact).
+/// solved by safeguarded Newton started from the `eta -> 0` or `eta -> 1` law
+/// ([`crate::asymptotic::eta_laws::alpha0_c_start`]) and lifted to dual numbers by implicit
+/// differentiation (so `d alpha0_c/d eta` is exact).
 ///
 /// # Errors
 /// [`FiberError::EtaOutOfRange`] for `eta` outside `(0, 1]`.
 pub fn alpha0_c<D: Number>(eta: D) -> Result<D, FiberError> {
     let e = eta.re();
     check_eta(e)?;
-    let guess = (45.0 * PI * e / 32.0).powf(0.2).min(PI / 3.0);
+    let guess = crate::asymptotic::eta_laws::alpha0_c_start(e);
     let f = |a: f64, _: bool| {
         let (v, d) = first_derivative(|x: Dual64| nu_c_residual(Dual64::from(e), x), a);
         Ok((v, d))

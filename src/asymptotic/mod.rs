@@ -1,7 +1,9 @@
 //! Asymptotic laws that the numeric solvers start from.
 //!
+//! * [`eta_laws`]: `nu_c`, `E0_zz` and `n` as `eta -> 0` and `eta -> 1`.
 //! * [`far_field`]: the invariant far-field curve of the cell beyond the power law.
 //! * [`small_strain`]: the small-stretch start `lx = 1 - nu_c (lz - 1)` of the uniaxial sweeps.
 
+pub mod eta_laws;
 pub mod far_field;
 pub mod small_strain;

@@ -1,0 +1,108 @@
+//! Laws in the buckling ratio `eta` (SPEC §7), derived in `docs/derivations/eta_laws.md`.
+//!
+//! `eta -> 0` (the crossover angle `a` is small; expand eq:A, eq:B, eq:nu0_transcendental and the
+//! far-field condition in `a`):
+//!
+//! ```text
+//! nu_c = a*^-2 - 8/21 + O(a*^2),                a*^5 = 45 pi eta / 32,
+//! n    = b*^2 (1 + (2/7) b*^2 + O(b*^4)),       b*^5 = 15 pi eta / 64.
+//! ```
+//!
+//! The leading law for `nu_c` is SPEC §7's `(45 pi eta/32)^(-2/5)`. For `n` the expansion gives
+//! `(15 pi eta/64)^(2/5)`, not SPEC §7's `(3 pi eta/16)^(2/5)`: the taut wedge contributes
+//! `a^5/5` to `C_pppp` at the same order as the buckled fibers' `3 pi eta/16`, which the SPEC's
+//! form leaves out (the tests check the rate of approach of both laws to the numerics).
+//!
+//! `eta -> 1` (first order in `1 - eta` about `a0 = pi/3` for `nu_c` and `a0 = pi/4` for `n`):
+//!
+//! ```text
+//! nu_c = 1/3 + (1 - eta)/(sqrt(3) pi),
+//! E0_zz = 1/3 - (1/9 - sqrt(3)/(6 pi)) (1 - eta),
+//! n    = 1 - 4 (1 - eta)/(3 pi).
+//! ```
+
+use std::f64::consts::PI;
+
+/// `a*^5 = 45 pi eta/32`: the leading small-strain crossover angle as `eta -> 0`.
+fn a_star(eta: f64) -> f64 {
+    (45.0 * PI * eta / 32.0).powf(0.2)
+}
+
+/// `eta -> 0` leading law `nu_c ~ (45 pi eta/32)^(-2/5)` (SPEC §7).
+pub fn nu_c_small_eta_leading(eta: f64) -> f64 {
+    a_star(eta).powi(-2)
+}
+
+/// `eta -> 0` law with its first correction, `nu_c ~ (45 pi eta/32)^(-2/5) - 8/21`.
+pub fn nu_c_small_eta(eta: f64) -> f64 {
+    nu_c_small_eta_leading(eta) - 8.0 / 21.0
+}
+
+/// `eta -> 0` small-strain crossover angle with its first correction, `a = a*(1 - a*^2/7)`.
+pub fn alpha0_c_small_eta(eta: f64) -> f64 {
+    let a = a_star(eta);
+    a * (1.0 - a * a / 7.0)
+}
+
+fn b_star2(eta: f64) -> f64 {
+    (15.0 * PI * eta / 64.0).powf(0.4)
+}
+
+/// `eta -> 0` leading law of the far-field exponent, `n ~ (15 pi eta/64)^(2/5)` (module docs).
+pub fn n_small_eta_leading(eta: f64) -> f64 {
+    b_star2(eta)
+}
+
+/// `eta -> 0` law of `n` with its first correction, `n ~ b*^2 (1 + 2 b*^2/7)`.
+pub fn n_small_eta(eta: f64) -> f64 {
+    let b2 = b_star2(eta);
+    b2 * (1.0 + 2.0 * b2 / 7.0)
+}
+
+/// The form SPEC §7 states for `n` as `eta -> 0`, `(3 pi eta/16)^(2/5)`, kept for comparison.
+pub fn n_small_eta_spec_form(eta: f64) -> f64 {
+    (3.0 * PI * eta / 16.0).powf(0.4)
+}
+
+/// `eta -> 1`: `nu_c = 1/3 + (1 - eta)/(sqrt(3) pi) + O((1-eta)^2)`.
+pub fn nu_c_near_one(eta: f64) -> f64 {
+    1.0 / 3.0 + (1.0 - eta) / (3f64.sqrt() * PI)
+}
+
+/// `eta -> 1`: the small-strain crossover angle `pi/3 - 3 (1 - eta)/(8 pi)`.
+pub fn alpha0_c_near_one(eta: f64) -> f64 {
+    PI / 3.0 - 3.0 * (1.0 - eta) / (8.0 * PI)
+}
+
+/// `eta -> 1`: `E0_zz = 1/3 - (1/9 - sqrt(3)/(6 pi)) (1 - eta) + O((1-eta)^2)`.
+pub fn e0_zz_near_one(eta: f64) -> f64 {
+    1.0 / 3.0 - (1.0 / 9.0 - 3f64.sqrt() / (6.0 * PI)) * (1.0 - eta)
+}
+
+/// `eta -> 1`: `n = 1 - 4 (1 - eta)/(3 pi) + O((1-eta)^2)`.
+pub fn n_near_one(eta: f64) -> f64 {
+    1.0 - 4.0 * (1.0 - eta) / (3.0 * PI)
+}
+
+/// `eta -> 1`: the far-field crossover angle `pi/4 - (1 - eta)/(3 pi)`.
+pub fn alpha0_far_near_one(eta: f64) -> f64 {
+    PI / 4.0 - (1.0 - eta) / (3.0 * PI)
+}
+
+/// The better of the two laws as a start for the `alpha0_c` Newton solve.
+pub fn alpha0_c_start(eta: f64) -> f64 {
+    if eta < 0.25 {
+        alpha0_c_small_eta(eta)
+    } else {
+        alpha0_c_near_one(eta)
+    }
+}
+
+/// The better of the two laws as a start for the `alpha0_far` Newton solve.
+pub fn alpha0_far_start(eta: f64) -> f64 {
+    if eta < 0.25 {
+        n_small_eta(eta).sqrt().atan()
+    } else {
+        alpha0_far_near_one(eta)
+    }
+}
