@@ -46,6 +46,13 @@ pub trait FiberLaw {
     /// The limiting strain `eps*` at which the taut tension diverges, if any.
     fn lock_strain(&self) -> Option<f64>;
 
+    /// The strength `R` of the double pole of the taut tension at the lock,
+    /// `T(e) ~ R/(eps* - e)^2` as `e -> eps*`, if the law has one (it sets the near-lock law of
+    /// uniaxial stretch, [`crate::asymptotic::near_lock`]).
+    fn lock_residue(&self) -> Option<f64> {
+        None
+    }
+
     /// `Some(eta)` when the buckled branch is exactly linear, `T = eta e`; the stress kernel then
     /// integrates the buckled side in closed form (Carlson's elliptic integrals).
     fn buckled_linear_stiffness(&self) -> Option<f64>;
@@ -166,6 +173,11 @@ impl FiberLaw for PaperLaw {
 
     fn lock_strain(&self) -> Option<f64> {
         self.eps_star.is_finite().then_some(self.eps_star)
+    }
+
+    fn lock_residue(&self) -> Option<f64> {
+        // T = e eps*^2/(eps* - e)^2 -> eps*^3/(eps* - e)^2.
+        self.eps_star.is_finite().then(|| self.eps_star.powi(3))
     }
 
     fn buckled_linear_stiffness(&self) -> Option<f64> {

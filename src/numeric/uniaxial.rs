@@ -8,10 +8,9 @@
 //! bracketed between `x = 0` (where every fiber is taut, `I_22 > 0`) and a point found below the
 //! start, and confirmed by a sign change.
 //!
-//! Starts: the small-strain asymptote `lx = 1 - nu_c e1`; near the lock the leading balance
-//! `ln k ~ pi eps*^3 / (sqrt 2 eta (1+eps*)^(3/2)) delta^(-1/2)`, `delta = 1 + eps* - lz`
-//! (`docs/NUMERICS.md`); along a sweep, the previous point plus the AD tangent `dx/de1` times the
-//! step.
+//! Starts: the small-strain asymptote `lx = 1 - nu_c e1`; near the lock the law
+//! `ln lx = -C delta^(-1/2) + D`, `delta = 1 + eps* - lz` ([`crate::asymptotic::near_lock`]);
+//! along a sweep, the previous point plus the AD tangent `dx/de1` times the step.
 //!
 //! The tangent modulus `dSigma_zz/dlz` on the path is by implicit differentiation:
 //! `dx/de1 = -(dI_22/de1)/(dI_22/dx)` with both partials from one `DualSVec64<2>` evaluation.
@@ -135,12 +134,16 @@ pub fn solve_uniaxial<L: FiberLaw>(
     let (e1, reduced) = resolve(law, input)?;
     let start = match ln_lateral_start(law, e1)? {
         Some(x) => x,
-        None => match law.lock_strain() {
-            Some(es) => {
+        None => match (
+            law.lock_strain(),
+            crate::asymptotic::near_lock::near_lock(law),
+        ) {
+            (Some(es), Ok(nl)) if kernel == Kernel::Virial => nl.ln_lateral(es - e1).min(-0.5),
+            (Some(es), _) => {
                 let eta = crate::asymptotic::small_strain::effective_eta(law);
                 ln_lateral_near_lock(es, eta, e1).min(-0.5)
             }
-            None => -0.5 * e1.ln_1p() - 0.5,
+            (None, _) => -0.5 * e1.ln_1p() - 0.5,
         },
     };
     solve_from(law, kernel, e1, reduced, start)
