@@ -23,7 +23,7 @@ use crate::asymptotic::small_strain::effective_eta;
 use crate::error::FiberError;
 use crate::law::FiberLaw;
 use crate::numeric::quadrature::gauss_legendre;
-use std::f64::consts::{FRAC_PI_2, PI, SQRT_2};
+use std::f64::consts::{FRAC_PI_2, PI};
 
 /// The near-lock law `ln lx = -C delta^(-1/2) + D` (module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -109,6 +109,7 @@ pub fn near_lock<L: FiberLaw>(law: &L) -> Result<NearLock, FiberError> {
 mod tests {
     use super::*;
     use crate::law::PaperLaw;
+    use std::f64::consts::SQRT_2;
 
     #[test]
     fn closed_form_coefficient() {
