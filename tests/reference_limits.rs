@@ -2,10 +2,10 @@
 //! integrals, and the numerical limit of the full problem; tests/data/limits_reference.json).
 
 mod common;
-use common::{load, num, rel, LIMITS_RTOL};
+use common::{LIMITS_RTOL, load, num, rel};
+use fibernet::PaperLaw;
 use fibernet::analytic::limits::limits;
 use fibernet::analytic::{far_field, small_strain};
-use fibernet::PaperLaw;
 use std::f64::consts::PI;
 
 #[test]
@@ -24,10 +24,16 @@ fn small_strain_and_far_field_limits_match_reference() {
             ("fb_far", l.fb_far),
         ] {
             let want = num(c, name).unwrap();
-            assert!(rel(got, want) < LIMITS_RTOL, "eta {eta} {name}: {got} vs {want}");
+            assert!(
+                rel(got, want) < LIMITS_RTOL,
+                "eta {eta} {name}: {got} vs {want}"
+            );
         }
         let rs = num(c, "rho_slope").unwrap();
-        assert!((l.rho_slope - rs).abs() < LIMITS_RTOL * (1.0 + rs.abs()), "eta {eta} rho_slope");
+        assert!(
+            (l.rho_slope - rs).abs() < LIMITS_RTOL * (1.0 + rs.abs()),
+            "eta {eta} rho_slope"
+        );
     }
 }
 
@@ -53,13 +59,28 @@ fn extreme_eta_tables() {
     let data = load("limits_reference.json");
     for c in data["eta_small"].as_array().unwrap() {
         let eta = num(c, "eta").unwrap();
-        assert!(rel(small_strain::nu_c(eta).unwrap(), num(c, "nu_c").unwrap()) < LIMITS_RTOL, "eta {eta}");
-        assert!(rel(far_field::exponent(eta).unwrap(), num(c, "n").unwrap()) < LIMITS_RTOL, "eta {eta}");
+        assert!(
+            rel(small_strain::nu_c(eta).unwrap(), num(c, "nu_c").unwrap()) < LIMITS_RTOL,
+            "eta {eta}"
+        );
+        assert!(
+            rel(far_field::exponent(eta).unwrap(), num(c, "n").unwrap()) < LIMITS_RTOL,
+            "eta {eta}"
+        );
     }
     for c in data["eta_near_1"].as_array().unwrap() {
         let eta = 1.0 - num(c, "one_minus_eta").unwrap();
-        assert!(rel(small_strain::nu_c(eta).unwrap(), num(c, "nu_c").unwrap()) < LIMITS_RTOL, "eta {eta}");
-        assert!(rel(far_field::exponent(eta).unwrap(), num(c, "n").unwrap()) < LIMITS_RTOL, "eta {eta}");
-        assert!(rel(small_strain::e0_zz(eta).unwrap(), num(c, "e0_zz").unwrap()) < LIMITS_RTOL, "eta {eta}");
+        assert!(
+            rel(small_strain::nu_c(eta).unwrap(), num(c, "nu_c").unwrap()) < LIMITS_RTOL,
+            "eta {eta}"
+        );
+        assert!(
+            rel(far_field::exponent(eta).unwrap(), num(c, "n").unwrap()) < LIMITS_RTOL,
+            "eta {eta}"
+        );
+        assert!(
+            rel(small_strain::e0_zz(eta).unwrap(), num(c, "e0_zz").unwrap()) < LIMITS_RTOL,
+            "eta {eta}"
+        );
     }
 }
