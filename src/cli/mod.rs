@@ -30,6 +30,23 @@ enum Command {
     Uniaxial(UniaxialArgs),
     /// A contracting cell in an infinite sheet or a bounded disc.
     Cell(CellArgs),
+    /// Taylor coefficients about lz = 1 of nu, lambda_x, rho and e_zz in e = lz - 1.
+    Series {
+        #[command(flatten)]
+        law: LawArgs,
+        /// Highest order, 1..=24.
+        #[arg(long, default_value_t = 6, value_parser = clap::value_parser!(u32).range(1..=24))]
+        order: u32,
+        /// Print one JSON document.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Write every panel of the paper's sections 3 and 4 as SVG files into --out.
+    Figures {
+        /// Output folder (created if missing).
+        #[arg(long)]
+        out: std::path::PathBuf,
+    },
 }
 
 #[derive(Args, Debug)]
@@ -299,6 +316,19 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
         }
         Command::Uniaxial(args) => uniaxial(args, out),
         Command::Cell(args) => cell(args, out),
+        Command::Series { law, order, json } => {
+            let l = law.law()?;
+            let s = fibernet::asymptotic::series::small_stretch_series(&l, law.kernel(), order as usize)?;
+            out.push_str(&output::render_series(&s, json));
+            Ok(())
+        }
+        Command::Figures { out: dir } => {
+            let written = fibernet::figures::render_all(&dir).map_err(|e| UserError(e.to_string()))?;
+            for m in written {
+                out.push_str(&format!("{}\n", dir.join(&m.file).display()));
+            }
+            Ok(())
+        }
     }
 }
 

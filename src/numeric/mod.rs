@@ -5,4 +5,5 @@ pub mod cell;
 pub mod quadrature;
 pub mod roots;
 pub mod stress;
+pub mod taylor;
 pub mod uniaxial;

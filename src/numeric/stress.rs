@@ -373,14 +373,24 @@ enum Map {
     Sinh(f64),
 }
 
-/// Gauss–Legendre nodes for `x` in `[0, len]` (with `len` a dual number), returned through `f(x,
-/// weight)`; the weight includes the Jacobian of the map.
-fn for_each_node<D: Number>(len: D, map: Map, mut f: impl FnMut(D, D)) {
+/// Gauss–Legendre quadrature over an angle `theta` in `[0, len]`, handing `f` the values
+/// `(cos^2 theta, sin^2 theta, weight)` at each node (the weight includes the Jacobian of the map).
+///
+/// Unmapped, the variable is `t = tan(theta/2)`: `cos theta = (1 - t^2)/(1 + t^2)`,
+/// `sin theta = 2t/(1 + t^2)`, `dtheta = 2 dt/(1 + t^2)`, so the nodes cost no trigonometric
+/// function (the map is analytic on `[0, pi/2]`, which keeps the convergence of the rule). With a
+/// layer of scale `c` at `theta = 0`, `theta = c sinh(tau)`.
+fn for_each_node<D: Number>(len: D, map: Map, mut f: impl FnMut(D, D, D)) {
     match map {
         Map::Plain => {
-            let half = len * 0.5;
+            let half = (len * 0.5).tan() * 0.5;
             for &(x, w) in gauss_legendre(N_PLAIN) {
-                f(half * (1.0 + x), half * w);
+                let t = half * (1.0 + x);
+                let t2 = t * t;
+                let inv = (t2 + 1.0).recip();
+                let c = (-t2 + 1.0) * inv;
+                let sn = t * inv * 2.0;
+                f(c * c, sn * sn, inv * half * (2.0 * w));
             }
         }
         Map::Sinh(c) => {
@@ -398,7 +408,8 @@ fn for_each_node<D: Number>(len: D, map: Map, mut f: impl FnMut(D, D)) {
                 let ep = em + 1.0;
                 let sinh = em * (em + 2.0) / ep * 0.5;
                 let cosh = (ep + ep.recip()) * 0.5;
-                f(sinh * c, cosh * c * half * w);
+                let (sn, cs) = (sinh * c).sin_cos();
+                f(cs * cs, sn * sn, cosh * c * half * w);
             }
         }
     }
@@ -429,9 +440,7 @@ fn taut_side<L: FiberLaw, D: Number>(
         }
     }
     let gap0 = lock.map(|es| -def.e1 + es);
-    for_each_node(a0, map, |a, w| {
-        let (s, c) = a.sin_cos();
-        let (s2, c2) = (s * s, c * c);
+    for_each_node(a0, map, |c2, s2, w| {
         let bb = def.b1 * c2 + def.b2 * s2; // (|m|^2 - 1)/s
         let mm = bb * def.s + 1.0;
         let m = mm.sqrt();
@@ -474,9 +483,8 @@ fn buckled_side<L: FiberLaw, D: Number>(
     };
     let mut p11 = D::zero();
     let mut p22 = D::zero();
-    for_each_node(b0, map, |b, w| {
-        let (sb, cb) = b.sin_cos();
-        let (c2, s2) = (sb * sb, cb * cb); // cos^2 a, sin^2 a
+    for_each_node(b0, map, |cb2, sb2, w| {
+        let (c2, s2) = (sb2, cb2); // cos^2 a = sin^2 b, sin^2 a = cos^2 b
         let bb = def.b1 * c2 + def.b2 * s2;
         let mm = bb * def.s + 1.0;
         let m = mm.sqrt();
