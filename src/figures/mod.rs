@@ -1,0 +1,102 @@
+//! The figures of the paper's sections 3 (uniaxial stretch) and 4 (contracting cell), one SVG file
+//! per panel (INTERFACE.md `fibernet figures`).
+//!
+//! Files are named after the figure's `\label` and the panel: `fig-poisson-a.svg` is panel (a) of
+//! `fig:poisson`, `fig-constitutive.svg` the single-panel `fig:constitutive`. The parameter sets
+//! are the captions' (`uc/Rc = 0.3`, `eps* = 0.3`, `eta = 0.05` where a caption fixes them); the
+//! varied ones are [`ETAS`], [`EPS_STARS`] and [`CONTRACTIONS`]. The material-linear reference
+//! (`eta = 1`, `eps* = inf`) is the dashed black curve; in the uniaxial panels its stretch is
+//! rescaled by `eps* = 0.3`, as the paper does. Stresses use the printed (virial) kernel.
+//!
+//! ```no_run
+//! let written = fibernet::figures::render_all(std::path::Path::new("docs/figures"))?;
+//! assert_eq!(written.len(), 30);
+//! # Ok::<(), fibernet::figures::FigureError>(())
+//! ```
+
+mod cell;
+mod plot;
+mod uniaxial;
+
+use crate::FiberError;
+use std::path::Path;
+use thiserror::Error;
+
+pub use cell::render_cell;
+pub use uniaxial::render_uniaxial;
+
+/// Buckling ratios of the panels that vary `eta` (with `eps* = 0.3`).
+pub const ETAS: [f64; 6] = [0.01, 0.05, 0.1, 0.2, 0.5, 1.0];
+/// Limiting strains of the panels that vary `eps*` (with `eta = 0.05`).
+pub const EPS_STARS: [f64; 4] = [0.2, 0.3, 0.5, 1.0];
+/// Cell contractions `uc/Rc` of fig:cell_fields (f) (with `eta = 0.05`, `eps* = 0.3`).
+pub const CONTRACTIONS: [f64; 4] = [0.1, 0.2, 0.3, 0.4];
+
+/// Why a figure could not be made.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum FigureError {
+    /// A model computation behind a figure failed.
+    #[error(transparent)]
+    Model(#[from] FiberError),
+    /// Creating the output folder or writing a file failed.
+    #[error("cannot write a figure: {0}")]
+    Io(#[from] std::io::Error),
+    /// plotters could not lay out or draw a panel.
+    #[error("cannot draw a figure: {0}")]
+    Plot(String),
+}
+
+/// What was written for one panel.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Manifest {
+    /// File name inside the output folder, e.g. `fig-poisson-a.svg`.
+    pub file: String,
+    /// The caption printed above the plot.
+    pub title: String,
+    /// Number of curves drawn (each one `<polyline>` in the file).
+    pub series: usize,
+    /// Number of legend entries (each with one sample `<polyline>`).
+    pub legend_entries: usize,
+}
+
+/// Render every panel of the paper's sections 3 and 4 into `dir` (created if missing).
+///
+/// Returns one [`Manifest`] per file written, in the paper's order: fig:constitutive, fig:P,
+/// fig:results_k, fig:poisson, fig:geometrical, fig:stiffness, then fig:cell_fields,
+/// fig:cell_fixed, fig:cell_order, fig:cell_modulus.
+///
+/// # Errors
+/// [`FigureError::Io`] if the folder or a file cannot be written; [`FigureError::Model`] if a solve
+/// behind a figure fails; [`FigureError::Plot`] if plotters fails.
+pub fn render_all(dir: &Path) -> Result<Vec<Manifest>, FigureError> {
+    let mut out = render_uniaxial(dir)?;
+    out.extend(render_cell(dir)?);
+    Ok(out)
+}
+
+/// Render a batch of panels into `dir`.
+fn write_all(dir: &Path, plots: &[plot::Plot]) -> Result<Vec<Manifest>, FigureError> {
+    std::fs::create_dir_all(dir)?;
+    plots
+        .iter()
+        .map(|p| {
+            let (svg, m) = plot::render(p)?;
+            std::fs::write(dir.join(&m.file), svg)?;
+            Ok(m)
+        })
+        .collect()
+}
+
+/// Legend label of a buckling ratio.
+fn eta_label(eta: f64) -> String {
+    format!("η = {eta}")
+}
+
+/// Legend label of a limiting strain.
+fn eps_label(eps: f64) -> String {
+    format!("ε* = {eps}")
+}
+
+/// Legend label of the material-linear reference.
+const LINEAR_LABEL: &str = "linear (η = 1, ε* = ∞)";

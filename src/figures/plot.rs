@@ -1,0 +1,597 @@
+//! The plotting layer of the figure generator: a small description of one panel ([`Plot`]:
+//! axes, curves, shaded bands) and its rendering to one SVG document with plotters.
+//!
+//! Every curve becomes exactly one `<polyline class="curve">` (plotters' SVG backend emits one
+//! polyline per path), and every legend entry one `<polyline class="legend-sample">`; the axis
+//! lines and ticks are the remaining polylines. Dashed and dotted strokes are written as one
+//! polyline with a `stroke-dasharray` attribute: plotters' own dashed series cut a curve into one
+//! polyline per dash, which would make the file larger and the curve count unreadable. Curves are
+//! drawn in a marker colour and the colour is rewritten afterwards (see [`Stroke`]).
+//!
+//! Values that an axis cannot show (non-finite, or not positive on a log axis) break a curve, and
+//! a curve is clipped to the axis box; of the pieces left, the longest is drawn (the curves of the
+//! paper's figures leave the box at most once, at a divergence).
+
+use super::{FigureError, Manifest};
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
+use plotters::prelude::*;
+
+/// Width and height of every panel as displayed, in SVG user units (pixels).
+const SIZE: (u32, u32) = (640, 470);
+/// plotters rounds coordinates to whole pixels; the panel is drawn on a canvas `K` times larger
+/// (so coordinates have a third of a pixel's resolution) and displayed at [`SIZE`] through the
+/// `viewBox`. Every length below is in displayed pixels and multiplied by `K`.
+const K: u32 = 3;
+
+/// Colours of the solid curves, in order (Okabe–Ito, colour-blind safe; black is left for the
+/// material-linear reference).
+const PALETTE: [RGBColor; 7] = [
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+    RGBColor(86, 180, 233),
+    RGBColor(120, 60, 30),
+];
+
+/// Marker colours of the patterned strokes, rewritten after rendering.
+const DASHED_MARK: RGBColor = RGBColor(1, 1, 1);
+const DOTTED_MARK: RGBColor = RGBColor(2, 2, 2);
+const DASHED_SVG: (&str, &str) = (
+    "stroke=\"#010101\"",
+    "stroke=\"#000000\" stroke-dasharray=\"27,15\"",
+);
+const DOTTED_SVG: (&str, &str) = (
+    "stroke=\"#020202\"",
+    "stroke=\"#444444\" stroke-linecap=\"round\" stroke-dasharray=\"1,14\"",
+);
+
+/// Curves are drawn `2K` wide and legend samples `2K + 1` (axes and ticks are polylines `K`
+/// wide); the widths are rewritten into a `class` (and legend samples back to `2K`), so that a
+/// reader of the file can tell the curves from the axes.
+const CURVE_WIDTH: u32 = 2 * K;
+const LEGEND_WIDTH: u32 = 2 * K + 1;
+const CURVE_SVG: (&str, &str) = (
+    "stroke-width=\"6\" points=",
+    "class=\"curve\" stroke-width=\"6\" points=",
+);
+const LEGEND_SVG: (&str, &str) = (
+    "stroke-width=\"7\" points=",
+    "class=\"legend-sample\" stroke-width=\"6\" points=",
+);
+
+/// The XML declaration put in front of every file (the labels are UTF-8).
+const XML_HEADER: &str = "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n";
+
+/// Axis scale.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Scale {
+    Linear,
+    Log,
+}
+
+/// One axis: its label, scale and range (`None`: fitted to the data, with a margin).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Axis {
+    pub label: String,
+    pub scale: Scale,
+    pub range: Option<(f64, f64)>,
+}
+
+impl Axis {
+    /// A linear axis over a fixed range.
+    pub fn lin(label: &str, lo: f64, hi: f64) -> Self {
+        Self {
+            label: label.into(),
+            scale: Scale::Linear,
+            range: Some((lo, hi)),
+        }
+    }
+
+    /// A logarithmic axis over a fixed range.
+    pub fn log(label: &str, lo: f64, hi: f64) -> Self {
+        Self {
+            label: label.into(),
+            scale: Scale::Log,
+            range: Some((lo, hi)),
+        }
+    }
+
+    /// A linear axis fitted to the data.
+    pub fn lin_auto(label: &str) -> Self {
+        Self {
+            label: label.into(),
+            scale: Scale::Linear,
+            range: None,
+        }
+    }
+
+    /// A logarithmic axis fitted to the data.
+    pub fn log_auto(label: &str) -> Self {
+        Self {
+            label: label.into(),
+            scale: Scale::Log,
+            range: None,
+        }
+    }
+
+    fn to_axis(&self, v: f64) -> Option<f64> {
+        if !v.is_finite() {
+            return None;
+        }
+        match self.scale {
+            Scale::Linear => Some(v),
+            Scale::Log => (v > 0.0).then(|| v.log10()),
+        }
+    }
+
+    fn from_axis(&self, t: f64) -> f64 {
+        match self.scale {
+            Scale::Linear => t,
+            Scale::Log => 10f64.powf(t),
+        }
+    }
+}
+
+/// How a curve is stroked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Stroke {
+    /// Solid, the `i`-th colour of the palette.
+    Solid(usize),
+    /// Black dashed: the material-linear reference.
+    Dashed,
+    /// Grey dotted: guides (limits, asymptotes).
+    Dotted,
+}
+
+impl Stroke {
+    /// The plotters style, with a marker width ([`CURVE_SVG`], [`LEGEND_SVG`]).
+    fn style(self, width: u32) -> ShapeStyle {
+        let color = match self {
+            Stroke::Solid(i) => PALETTE[i % PALETTE.len()],
+            Stroke::Dashed => DASHED_MARK,
+            Stroke::Dotted => DOTTED_MARK,
+        };
+        ShapeStyle {
+            color: color.to_rgba(),
+            filled: false,
+            stroke_width: width,
+        }
+    }
+}
+
+/// One curve: points in data coordinates, an optional legend label, a stroke.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Curve {
+    pub label: Option<String>,
+    pub points: Vec<(f64, f64)>,
+    pub stroke: Stroke,
+}
+
+impl Curve {
+    pub fn new(label: impl Into<String>, stroke: Stroke, points: Vec<(f64, f64)>) -> Self {
+        Self {
+            label: Some(label.into()),
+            points,
+            stroke,
+        }
+    }
+}
+
+/// A shaded vertical band `x0 <= x <= x1` behind the curves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Band {
+    pub x0: f64,
+    pub x1: f64,
+    pub color: RGBColor,
+}
+
+/// Where the legend goes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Legend {
+    UpperLeft,
+    UpperRight,
+    LowerLeft,
+    LowerRight,
+}
+
+/// One panel.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Plot {
+    /// File name, `fig-<label>[-<panel>].svg`.
+    pub file: String,
+    /// Caption printed above the plot.
+    pub title: String,
+    pub x: Axis,
+    pub y: Axis,
+    pub curves: Vec<Curve>,
+    pub bands: Vec<Band>,
+    pub legend: Legend,
+}
+
+impl Plot {
+    pub fn new(file: &str, title: &str, x: Axis, y: Axis, legend: Legend) -> Self {
+        Self {
+            file: file.into(),
+            title: title.into(),
+            x,
+            y,
+            curves: Vec::new(),
+            bands: Vec::new(),
+            legend,
+        }
+    }
+
+    pub fn curve(&mut self, c: Curve) -> &mut Self {
+        self.curves.push(c);
+        self
+    }
+}
+
+/// Axis range in axis coordinates (log10 for a log axis), fitted to the data if not given.
+fn axis_range(axis: &Axis, values: impl Iterator<Item = f64>) -> Result<(f64, f64), FigureError> {
+    if let Some((lo, hi)) = axis.range {
+        return match (axis.to_axis(lo), axis.to_axis(hi)) {
+            (Some(a), Some(b)) if a < b => Ok((a, b)),
+            _ => Err(FigureError::Plot(format!(
+                "bad range [{lo}, {hi}] for axis '{}'",
+                axis.label
+            ))),
+        };
+    }
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for t in values.filter_map(|v| axis.to_axis(v)) {
+        lo = lo.min(t);
+        hi = hi.max(t);
+    }
+    if lo > hi {
+        return Err(FigureError::Plot(format!(
+            "no finite data for axis '{}'",
+            axis.label
+        )));
+    }
+    let pad = if hi > lo {
+        0.04 * (hi - lo)
+    } else {
+        0.5 * lo.abs().max(1.0)
+    };
+    Ok((lo - pad, hi + pad))
+}
+
+/// Clip the segment `p`–`q` to the box (Liang–Barsky); `None` if it misses the box.
+fn clip_segment(
+    p: (f64, f64),
+    q: (f64, f64),
+    xr: (f64, f64),
+    yr: (f64, f64),
+) -> Option<((f64, f64), (f64, f64))> {
+    let (dx, dy) = (q.0 - p.0, q.1 - p.1);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (den, num) in [
+        (-dx, p.0 - xr.0),
+        (dx, xr.1 - p.0),
+        (-dy, p.1 - yr.0),
+        (dy, yr.1 - p.1),
+    ] {
+        if den == 0.0 {
+            if num < 0.0 {
+                return None;
+            }
+        } else {
+            let t = num / den;
+            if den < 0.0 {
+                t0 = t0.max(t);
+            } else {
+                t1 = t1.min(t);
+            }
+        }
+    }
+    // The ends that are not cut are returned exactly: the caller compares them.
+    let at = |t: f64| {
+        if t <= 0.0 {
+            p
+        } else if t >= 1.0 {
+            q
+        } else {
+            (p.0 + t * dx, p.1 + t * dy)
+        }
+    };
+    (t0 <= t1).then(|| (at(t0), at(t1)))
+}
+
+/// The longest connected piece of a curve inside the box, in axis coordinates.
+fn clip_curve(points: &[(f64, f64)], x: &Axis, y: &Axis, xr: (f64, f64), yr: (f64, f64)) -> Vec<(f64, f64)> {
+    let mapped: Vec<Option<(f64, f64)>> = points
+        .iter()
+        .map(|&(a, b)| Some((x.to_axis(a)?, y.to_axis(b)?)))
+        .collect();
+    let mut pieces: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut current: Vec<(f64, f64)> = Vec::new();
+    for w in mapped.windows(2) {
+        let seg = match (w[0], w[1]) {
+            (Some(p), Some(q)) => clip_segment(p, q, xr, yr),
+            _ => None,
+        };
+        match seg {
+            Some((a, b)) => {
+                if current.last() != Some(&a) {
+                    if current.len() > 1 {
+                        pieces.push(std::mem::take(&mut current));
+                    }
+                    current.clear();
+                    current.push(a);
+                }
+                current.push(b);
+                // The segment left the box: the piece ends here.
+                if w[1].is_some_and(|q| q != b) {
+                    pieces.push(std::mem::take(&mut current));
+                }
+            }
+            None => {
+                if current.len() > 1 {
+                    pieces.push(std::mem::take(&mut current));
+                }
+                current.clear();
+            }
+        }
+    }
+    if current.len() > 1 {
+        pieces.push(current);
+    }
+    pieces
+        .into_iter()
+        .max_by_key(|p| p.len())
+        .unwrap_or_default()
+}
+
+/// `e` in Unicode superscript digits.
+fn superscript(e: i32) -> String {
+    e.to_string()
+        .chars()
+        .map(|c| match c {
+            '-' => '⁻',
+            '0' => '⁰',
+            '1' => '¹',
+            '2' => '²',
+            '3' => '³',
+            '4' => '⁴',
+            '5' => '⁵',
+            '6' => '⁶',
+            '7' => '⁷',
+            '8' => '⁸',
+            _ => '⁹',
+        })
+        .collect()
+}
+
+/// `v` with at most `decimals` decimals, trailing zeros dropped.
+fn decimal(v: f64, decimals: usize) -> String {
+    let s = format!("{v:.decimals$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        &s
+    };
+    if s == "-0" { "0".into() } else { s.replace('-', "−") }
+}
+
+/// Tick label of a linear axis spanning `span`: decimals enough for steps of about `span/10`,
+/// and `0` for the rounding noise of a tick at zero.
+pub(crate) fn linear_tick(v: f64, span: f64) -> String {
+    if v.abs() <= 1e-9 * span {
+        return "0".into();
+    }
+    let decimals = (1.0 - (span / 10.0).log10().floor()).clamp(0.0, 12.0) as usize;
+    decimal(v, decimals)
+}
+
+/// Tick label of a log axis: decimals from `0.01` to `1000`, else `10ᵉ` or `m·10ᵉ`.
+pub(crate) fn log_tick(v: f64) -> String {
+    if !(v.is_finite() && v > 0.0) {
+        return format!("{v}");
+    }
+    if (0.0099..1000.5).contains(&v) {
+        return decimal(v, 3);
+    }
+    let e = v.log10().floor() as i32;
+    let m = v / 10f64.powi(e);
+    // A power of ten up to the rounding of the tick value (m is in [1, 10) up to it too).
+    if (m - 1.0).abs() < 1e-6 || (m - 10.0).abs() < 1e-5 {
+        let e = if m > 5.0 { e + 1 } else { e };
+        format!("10{}", superscript(e))
+    } else {
+        format!("{}·10{}", decimal(m, 2), superscript(e))
+    }
+}
+
+fn plot_err<E: std::fmt::Display>(e: E) -> FigureError {
+    FigureError::Plot(e.to_string())
+}
+
+/// Render a panel to an SVG document; returns the document and the manifest entry.
+pub(crate) fn render(plot: &Plot) -> Result<(String, Manifest), FigureError> {
+    let xr = axis_range(&plot.x, plot.curves.iter().flat_map(|c| c.points.iter().map(|p| p.0)))?;
+    // A fitted y axis fits the points that the x axis shows.
+    let shown = |p: &&(f64, f64)| plot.x.to_axis(p.0).is_some_and(|t| t >= xr.0 && t <= xr.1);
+    let yr = axis_range(
+        &plot.y,
+        plot.curves
+            .iter()
+            .flat_map(|c| c.points.iter().filter(shown).map(|p| p.1)),
+    )?;
+    // Curves in data coordinates, clipped; those with fewer than two points are not drawn.
+    let clipped: Vec<(Option<&str>, Stroke, Vec<(f64, f64)>)> = plot
+        .curves
+        .iter()
+        .map(|c| {
+            let pts = clip_curve(&c.points, &plot.x, &plot.y, xr, yr)
+                .into_iter()
+                .map(|(a, b)| (plot.x.from_axis(a), plot.y.from_axis(b)))
+                .collect::<Vec<_>>();
+            (c.label.as_deref(), c.stroke, pts)
+        })
+        .filter(|c| c.2.len() > 1)
+        .collect();
+    let (xlo, xhi) = (plot.x.from_axis(xr.0), plot.x.from_axis(xr.1));
+    let (ylo, yhi) = (plot.y.from_axis(yr.0), plot.y.from_axis(yr.1));
+    let mut svg = String::new();
+    match (plot.x.scale, plot.y.scale) {
+        (Scale::Linear, Scale::Linear) => draw(plot, &clipped, &mut svg, xlo..xhi, ylo..yhi)?,
+        (Scale::Linear, Scale::Log) => {
+            draw(plot, &clipped, &mut svg, xlo..xhi, (ylo..yhi).log_scale())?
+        }
+        (Scale::Log, Scale::Linear) => {
+            draw(plot, &clipped, &mut svg, (xlo..xhi).log_scale(), ylo..yhi)?
+        }
+        (Scale::Log, Scale::Log) => draw(
+            plot,
+            &clipped,
+            &mut svg,
+            (xlo..xhi).log_scale(),
+            (ylo..yhi).log_scale(),
+        )?,
+    }
+    // Display the K-times canvas at SIZE (the viewBox keeps the canvas coordinates).
+    let canvas = format!("<svg width=\"{}\" height=\"{}\"", SIZE.0 * K, SIZE.1 * K);
+    let shown = format!("<svg width=\"{}\" height=\"{}\"", SIZE.0, SIZE.1);
+    let svg = svg
+        .replacen(&canvas, &shown, 1)
+        .replace(DASHED_SVG.0, DASHED_SVG.1)
+        .replace(DOTTED_SVG.0, DOTTED_SVG.1)
+        .replace(CURVE_SVG.0, CURVE_SVG.1)
+        .replace(LEGEND_SVG.0, LEGEND_SVG.1);
+    let manifest = Manifest {
+        file: plot.file.clone(),
+        title: plot.title.clone(),
+        series: clipped.len(),
+        legend_entries: clipped.iter().filter(|c| c.0.is_some()).count(),
+    };
+    Ok((format!("{XML_HEADER}{svg}"), manifest))
+}
+
+type Drawn<'a> = [(Option<&'a str>, Stroke, Vec<(f64, f64)>)];
+
+fn draw<XS, YS>(
+    plot: &Plot,
+    curves: &Drawn<'_>,
+    out: &mut String,
+    xs: XS,
+    ys: YS,
+) -> Result<(), FigureError>
+where
+    XS: AsRangedCoord<Value = f64>,
+    YS: AsRangedCoord<Value = f64>,
+    XS::CoordDescType: ValueFormatter<f64>,
+    YS::CoordDescType: ValueFormatter<f64>,
+{
+    let font = |px: u32| ("sans-serif", f64::from(px * K));
+    let root = SVGBackend::with_string(out, (SIZE.0 * K, SIZE.1 * K)).into_drawing_area();
+    root.fill(&WHITE).map_err(plot_err)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(&plot.title, font(17))
+        .margin(14 * K)
+        .x_label_area_size(52 * K)
+        .y_label_area_size(72 * K)
+        .build_cartesian_2d(xs, ys)
+        .map_err(plot_err)?;
+    let (xb, yb) = (chart.x_range(), chart.y_range());
+    for b in &plot.bands {
+        let (x0, x1) = (b.x0.max(xb.start), b.x1.min(xb.end));
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(x0, yb.start), (x1, yb.end)],
+                b.color.mix(0.13).filled(),
+            )))
+            .map_err(plot_err)?;
+    }
+    let tick = |axis: &Axis, span: f64| -> Box<dyn Fn(&f64) -> String> {
+        match axis.scale {
+            Scale::Linear => Box::new(move |v: &f64| linear_tick(*v, span)),
+            Scale::Log => Box::new(|v: &f64| log_tick(*v)),
+        }
+    };
+    let fx = tick(&plot.x, xb.end - xb.start);
+    let fy = tick(&plot.y, yb.end - yb.start);
+    chart
+        .configure_mesh()
+        .x_desc(plot.x.label.as_str())
+        .y_desc(plot.y.label.as_str())
+        .axis_desc_style(font(17))
+        .label_style(font(14))
+        .x_label_formatter(&*fx)
+        .y_label_formatter(&*fy)
+        .x_labels(8)
+        .y_labels(8)
+        .axis_style(BLACK.stroke_width(K))
+        .set_all_tick_mark_size(5 * K)
+        .bold_line_style(RGBColor(225, 225, 225).stroke_width(K))
+        .light_line_style(TRANSPARENT)
+        .draw()
+        .map_err(plot_err)?;
+    let mut any_label = false;
+    for (label, stroke, pts) in curves {
+        let anno = chart
+            .draw_series(LineSeries::new(
+                pts.iter().copied(),
+                stroke.style(CURVE_WIDTH),
+            ))
+            .map_err(plot_err)?;
+        if let Some(l) = label {
+            any_label = true;
+            let sample = stroke.style(LEGEND_WIDTH);
+            anno.label(*l).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + (26 * K) as i32, y)], sample)
+            });
+        }
+    }
+    if any_label {
+        let pos = match plot.legend {
+            Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
+            Legend::UpperRight => SeriesLabelPosition::UpperRight,
+            Legend::LowerLeft => SeriesLabelPosition::LowerLeft,
+            Legend::LowerRight => SeriesLabelPosition::LowerRight,
+        };
+        chart
+            .configure_series_labels()
+            .position(pos)
+            .margin(10 * K)
+            .legend_area_size(34 * K)
+            .label_font(font(14))
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(160, 160, 160).stroke_width(K))
+            .draw()
+            .map_err(plot_err)?;
+    }
+    root.present().map_err(plot_err)?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tick_labels_are_short() {
+        assert_eq!(linear_tick(0.30000000000000004, 1.0), "0.3");
+        assert_eq!(linear_tick(-2.7756e-17, 0.5), "0");
+        assert_eq!(linear_tick(-0.05, 0.5), "−0.05");
+        assert_eq!(linear_tick(100.0, 400.0), "100");
+        assert_eq!(log_tick(100.0), "100");
+        assert_eq!(log_tick(0.01), "0.01");
+        assert_eq!(log_tick(1e4 * (1.0 + 1e-12)), "10⁴");
+        assert_eq!(log_tick(9.999999999e5), "10⁶");
+        assert_eq!(log_tick(2e-5), "2·10⁻⁵");
+    }
+
+    #[test]
+    fn clipping_keeps_the_piece_inside() {
+        let x = Axis::lin("x", 0.0, 1.0);
+        let y = Axis::lin("y", 0.0, 1.0);
+        let pts = [(0.0, 0.0), (0.5, 0.5), (1.0, 2.0), (f64::NAN, 1.0)];
+        let c = clip_curve(&pts, &x, &y, (0.0, 1.0), (0.0, 1.0));
+        assert_eq!(c.len(), 3);
+        let last = c[2];
+        assert!((last.1 - 1.0).abs() < 1e-12 && (last.0 - 2.0 / 3.0).abs() < 1e-12);
+    }
+}
