@@ -5,7 +5,7 @@
 mod common;
 use common::{load, loglog_slope, nums};
 use fibernet::asymptotic::series::small_stretch_series;
-use fibernet::numeric::uniaxial::{solve_uniaxial, UniaxialInput};
+use fibernet::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
 use fibernet::{Kernel, PaperLaw};
 
 #[test]
@@ -16,7 +16,12 @@ fn coefficients_match_reference() {
         let es = c["eps_star"].as_f64().unwrap_or(f64::INFINITY);
         let law = PaperLaw::new(eta, es).unwrap();
         let s = small_stretch_series(&law, Kernel::Virial, 6).unwrap();
-        for (name, got) in [("nu", &s.nu), ("lambda_x", &s.lambda_x), ("rho", &s.rho), ("e_zz", &s.e_zz)] {
+        for (name, got) in [
+            ("nu", &s.nu),
+            ("lambda_x", &s.lambda_x),
+            ("rho", &s.rho),
+            ("e_zz", &s.e_zz),
+        ] {
             let want = nums(c, name);
             let scale = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             for k in 0..=6 {
@@ -39,10 +44,14 @@ fn truncation_error_has_order_n_plus_one() {
     // |nu(e) - sum_{k<=N} nu_k e^k| = O(e^(N+1)): slope N+1 on a log-log fit over a decade of e.
     let law = PaperLaw::new(0.05, 0.3).unwrap();
     let s = small_stretch_series(&law, Kernel::Virial, 8).unwrap();
-    let es: Vec<f64> = (0..6).map(|k| 4e-3 * 10f64.powf(-0.2 * k as f64)).collect();
+    let es: Vec<f64> = (0..6).map(|k| 1e-2 * 10f64.powf(-0.2 * k as f64)).collect();
     let nus: Vec<f64> = es
         .iter()
-        .map(|&e| solve_uniaxial(&law, Kernel::Virial, UniaxialInput::Strain(e)).unwrap().nu)
+        .map(|&e| {
+            solve_uniaxial(&law, Kernel::Virial, UniaxialInput::Strain(e))
+                .unwrap()
+                .nu
+        })
         .collect();
     for n in 1..=4usize {
         let errs: Vec<f64> = es
@@ -51,7 +60,10 @@ fn truncation_error_has_order_n_plus_one() {
             .map(|(&e, &nu)| nu - (0..=n).map(|k| s.nu[k] * e.powi(k as i32)).sum::<f64>())
             .collect();
         let slope = loglog_slope(&es, &errs);
-        assert!((slope - (n as f64 + 1.0)).abs() < 0.1, "order {n}: slope {slope} ({errs:?})");
+        assert!(
+            (slope - (n as f64 + 1.0)).abs() < 0.1,
+            "order {n}: slope {slope} ({errs:?})"
+        );
     }
 }
 

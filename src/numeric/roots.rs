@@ -96,7 +96,10 @@ where
     } else {
         0.5 * (lo + hi)
     };
-    let mut width_old = (b - a).abs();
+    // As in Numerical Recipes' rtsafe: bisect when the Newton step leaves the bracket or is not
+    // at most half the step before last (slow convergence).
+    let mut dx_old = (b - a).abs();
+    let mut dx = dx_old;
     for _ in 0..300 {
         let (fx, dfx) = f(x, true)?;
         if !fx.is_finite() {
@@ -113,13 +116,15 @@ where
         let newton = x - fx / dfx;
         let inside = dfx.is_finite() && dfx != 0.0 && (newton - a) * (newton - b) < 0.0;
         let width = (b - a).abs();
-        let x_new = if inside && width <= 0.5 * width_old.max(width) * 1.999 {
+        let fast = (newton - x).abs() <= 0.5 * dx_old;
+        dx_old = dx;
+        let x_new = if inside && fast {
             newton
         } else {
             0.5 * (a + b)
         };
-        width_old = width;
         let step = (x_new - x).abs();
+        dx = step;
         let h = tol.abs + tol.rel * x_new.abs();
         x = x_new;
         if step <= h || width <= h {
