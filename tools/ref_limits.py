@@ -22,8 +22,8 @@ a numerical quadrature of its defining integrand, split at the crossover angle a
          int_0^a0 (cos^2 - nu sin^2) sin^2 + eta int_a0^{pi/2} (cos^2 - nu sin^2) sin^2,
      tanh-sinh quadrature, 20 more digits.
      Validation (b): the full finite-strain uniaxial problem (section 4 of SPEC) solved
-     at lz - 1 = 1e-12, 1e-13, 1e-14 (dps 60) for eps* = 0.3 and eps* = inf, quadratic
-     Richardson (Lagrange) extrapolation to lz - 1 = 0.  Must agree with nu_c and
+     at lz - 1 = 1e-12, 1e-13, 1e-14, 1e-15 (dps 60) for eps* = 0.3 and eps* = inf,
+     cubic Richardson (Lagrange) extrapolation to lz - 1 = 0.  Must agree with nu_c and
      must not depend on eps*.
    * alpha0_c = arctan(1/sqrt nu_c), fb_small = 1 - 2 alpha0_c/pi, rho_slope = nu_c - 1.
    * e0_zz: (i) linearised bilinear medium, E0 = C_zzzz - nu_c C_zzxx with the moduli
@@ -55,7 +55,22 @@ a numerical quadrature of its defining integrand, split at the crossover angle a
    lambda_x, rho and E_zz are fitted from their own values; lambda_x and rho are also
    checked against the series composed from nu.  Order 0 must equal nu_c and e0_zz.
 
-Every agreement is asserted (thresholds below) and the achieved digits are recorded.
+Extra diagnostics (also asserted):
+   * eta -> 1 slopes d(nu_c, n, e0_zz)/d(1-eta) from 1 - eta = 1e-4..1e-6 against the
+     hand-derived 1/(sqrt(3) pi), -4/(3 pi), sqrt(3)/(6 pi) - 1/9.
+   * eta -> 0: nu_c = X^-2 [1 - (8/21) X^2 + (4/21) X^4 - (2/5) eta + ...],
+     X^5 = 45 pi eta/32, and n = Y^2 [1 + (2/7) Y^2 - (65/147) Y^4 + (2/5) eta + ...],
+     Y^5 = 15 pi eta/64 (NB: not (3 pi eta/16)^(2/5) as SPEC section 7 says; the ratio
+     tends to (5/4)^(2/5)).  Checked from eta = 1e-2..1e-10 and 1e-20..1e-40.
+   * order-1 series probe ("series_order1_probe"): nu_1 = 0 for eps* = inf at every eta
+     tried (0.05, 0.5, 1), and nu_1 eps*, (e_zz_1 - e_zz_1(inf)) eps* do not depend on
+     eps* (0.3, 1, 3).  Material-linear (eta = 1, eps* = inf) coefficients are rational
+     ("exact_rational"; e.g. nu = 1/3 - 2/81 e^2 + 1/81 e^3 - 5/729 e^4 + ...).
+
+Every agreement is asserted (thresholds below) and the achieved digits are recorded:
+"digits" = min over the validations listed above (relative; for the series a
+coefficient that vanishes exactly is measured against 1e-20 and written as "0").
+"checks_small_strain" lists every individual agreement.
 """
 import json
 import math
@@ -67,6 +82,7 @@ from fractions import Fraction
 import mpmath as mp
 
 T_START = time.time()
+mp.mp.dps = 60
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = os.path.join(HERE, '..', 'tests', 'data', 'limits_reference.json')
 
@@ -81,7 +97,11 @@ def log(*a):
 
 
 def s(x, n=SIG):
-    return mp.nstr(mp.mpf(x), n, strip_zeros=False)
+    """x as a string of n significant digits.  The conversion is done at (at least)
+    2 SIG + 20 digits so that a high-precision mpf is not rounded to the ambient
+    precision first."""
+    with mp.workdps(max(mp.mp.dps, 2 * SIG + 20)):
+        return mp.nstr(x if isinstance(x, mp.mpf) else mp.mpf(x), n, strip_zeros=False)
 
 
 ZERO_TOL = mp.mpf('1e-50')   # series coefficients below this are exact zeros (see log)
@@ -327,7 +347,7 @@ def lagrange_at_zero(xs, ys):
     return tot
 
 
-def full_limit(eta, eps_star, nu_guess, es=('1e-12', '1e-13', '1e-14')):
+def full_limit(eta, eps_star, nu_guess, es=('1e-12', '1e-13', '1e-14', '1e-15')):
     U = Uniaxial(eta, eps_star, 'gauss-legendre')
     xs, nus, ezs = [], [], []
     for ev in es:
@@ -499,22 +519,18 @@ def fits(small, near1):
             log('   %-7.0e nu: %s   n: %s' % (float(r[0]),
                 mp.nstr((r[1] / r[4] + mp.mpf(8) / 21) / r[4], 10),
                 mp.nstr((r[3] / r[5] - mp.mpf(2) / 7) / r[5], 10)))
-        c2_nu = (rows[-1][1] / rows[-1][4] + mp.mpf(8) / 21) / rows[-1][4]
-        c2_n = (rows[-1][3] / rows[-1][5] - mp.mpf(2) / 7) / rows[-1][5]
         res['nu_c'] = {
             'law': 'nu_c = X^-2 (1 + c X^2 + ...), X^5 = 45 pi eta/32',
             'correction_exponent_in_eta': slopes[-1][1],
             'c_at_eta_1e-10': s(c_nu, 12), 'c_derived': '-8/21',
-            'coefficient_of_eta^(2/5)': s(c_nu * (45 * mp.pi / 32) ** (mp.mpf(2) / 5), 12),
-            'second_order_c2_estimate_at_eta_1e-10': s(c2_nu, 6)}
+            'coefficient_of_eta^(2/5)': s(c_nu * (45 * mp.pi / 32) ** (mp.mpf(2) / 5), 12)}
         res['n'] = {
             'law': 'n = Y^2 (1 + c Y^2 + ...), Y^5 = 15 pi eta/64',
             'ratio_to_(3 pi eta/16)^(2/5)_at_eta_1e-10': s(rows[-1][2] + 1, 12),
             '(5/4)^(2/5)': s((mp.mpf(5) / 4) ** (mp.mpf(2) / 5), 12),
             'correction_exponent_in_eta': slopes[-1][3],
             'c_at_eta_1e-10': s(c_n, 12), 'c_derived': '2/7',
-            'coefficient_of_eta^(2/5)': s(c_n * (15 * mp.pi / 64) ** (mp.mpf(2) / 5), 12),
-            'second_order_c2_estimate_at_eta_1e-10': s(c2_n, 6)}
+            'coefficient_of_eta^(2/5)': s(c_n * (15 * mp.pi / 64) ** (mp.mpf(2) / 5), 12)}
         # eta -> 1
         # difference quotients at 1 - eta = 1e-4, 1e-5, 1e-6, extrapolated (quadratic) to 0
         pts = [ent['_mp'] for ent in near1[-3:]]
@@ -655,6 +671,47 @@ def part4(nu_c_of, e0_of):
     return res
 
 
+def tiny_eta_coeffs():
+    """Second and third correction terms of the eta -> 0 laws, from nu_c and n at
+    eta = 1e-20 ... 1e-40 (dps 80), extrapolated polynomially in X (resp. Y) to 0:
+        nu_c X^2 = 1 - (8/21) X^2 + c2 X^4 + c3 X^5 + ...,  X^5 = 45 pi eta/32
+        n / Y^2  = 1 + (2/7) Y^2 + d2 Y^4 + d3 Y^5 + ...,   Y^5 = 15 pi eta/64"""
+    with mp.workdps(80):
+        Xs, r1, Ys, r2 = [], [], [], []
+        for k in (20, 24, 28, 32, 36, 40):
+            eta = mp.mpf(10) ** (-k)
+            nu, _ = solve_nu_c(eta, 'eq')
+            n = solve_n(eta, 'angle')
+            X = (45 * mp.pi * eta / 32) ** (mp.mpf(1) / 5)
+            Y = (15 * mp.pi * eta / 64) ** (mp.mpf(1) / 5)
+            Xs.append(X)
+            r1.append((nu * X ** 2 - 1 + mp.mpf(8) / 21 * X ** 2) / X ** 4)
+            Ys.append(Y)
+            r2.append((n / Y ** 2 - 1 - mp.mpf(2) / 7 * Y ** 2) / Y ** 4)
+        c2, d2 = lagrange_at_zero(Xs, r1), lagrange_at_zero(Ys, r2)
+        c2b, d2b = lagrange_at_zero(Xs[1:], r1[1:]), lagrange_at_zero(Ys[1:], r2[1:])
+        assert digits(c2, c2b) > 15 and digits(d2, d2b) > 15
+        c3 = lagrange_at_zero(Xs[:-1], [(r - c2) / X for r, X in zip(r1, Xs)][:-1])
+        d3 = lagrange_at_zero(Ys[:-1], [(r - d2) / Y for r, Y in zip(r2, Ys)][:-1])
+        # c3 X^5 = c3 (45 pi/32) eta, d3 Y^5 = d3 (15 pi/64) eta
+        e_nu, e_n = c3 * 45 * mp.pi / 32, d3 * 15 * mp.pi / 64
+        dc, dd = digits(c2, mp.mpf(4) / 21), digits(d2, -mp.mpf(65) / 147)
+        log('eta->0 next terms: c2 = %s (4/21: %.1f digits), d2 = %s (-65/147: %.1f digits);'
+            ' eta-terms: nu_c X^2 ~ %s eta, n/Y^2 ~ %s eta (~ -+2/5)'
+            % (mp.nstr(c2, 20), dc, mp.nstr(d2, 20), dd, mp.nstr(e_nu, 6), mp.nstr(e_n, 6)))
+        assert dc > 15 and dd > 15
+        assert abs(e_nu + mp.mpf(2) / 5) < mp.mpf('1e-3') and abs(e_n - mp.mpf(2) / 5) < mp.mpf('1e-3')
+        return {'nu_c_X2_c2': s(c2, 20), 'nu_c_X2_c2_exact': '4/21',
+                'nu_c_X2_eta_coefficient_estimate': s(e_nu, 6),
+                'n_over_Y2_d2': s(d2, 20), 'n_over_Y2_d2_exact': '-65/147',
+                'n_over_Y2_eta_coefficient_estimate': s(e_n, 6),
+                'summary': 'nu_c = X^-2 [1 - (8/21) X^2 + (4/21) X^4 - (2/5) eta + ...], '
+                           'n = Y^2 [1 + (2/7) Y^2 - (65/147) Y^4 + (2/5) eta + ...], '
+                           'X^5 = 45 pi eta/32, Y^5 = 15 pi eta/64 '
+                           '(the SPEC law (3 pi eta/16)^(2/5) for n is off by the factor '
+                           '(5/4)^(2/5))'}
+
+
 def probe_order1(nu_c_of):
     """Order-1 coefficients for several eps* at fixed eta (run A settings, M = 12):
     nu_1 vanishes for eps* = inf and nu_1 * eps* does not depend on eps*."""
@@ -692,6 +749,7 @@ def main():
     log('part 3: eta -> 0, eta -> 1')
     small, near1 = part3()
     fit = fits(small, near1)
+    fit['higher_order'] = tiny_eta_coeffs()
     nu_c_of = {}
     e0_of = {}
     for ent in ss:
