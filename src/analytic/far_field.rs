@@ -17,7 +17,7 @@
 use crate::Number;
 use crate::analytic::small_strain::{cone_moduli, lift_root};
 use crate::error::FiberError;
-use crate::numeric::roots::{Tolerance, newton_bracketed};
+use crate::numeric::roots::{Tolerance, newton_in_bracket};
 use num_dual::{Dual, Dual64, first_derivative};
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2};
 
@@ -40,17 +40,22 @@ pub fn alpha0_far<D: Number>(eta: D) -> Result<D, FiberError> {
         return Err(FiberError::EtaOutOfRange { eta: e });
     }
     let guess = crate::asymptotic::eta_laws::alpha0_far_start(e);
-    let f = |a: f64, _: bool| {
-        Ok(first_derivative(
-            |x: Dual64| far_field_residual(Dual64::from(e), x),
-            a,
-        ))
+    let f = |a: f64, with_derivative: bool| {
+        if with_derivative {
+            Ok(first_derivative(
+                |x: Dual64| far_field_residual(Dual64::from(e), x),
+                a,
+            ))
+        } else {
+            Ok((far_field_residual(e, a), f64::NAN))
+        }
     };
-    let a0 = newton_bracketed(
+    // The residual is -C_pppp(0) = -3 eta/8 at a0 = 0 and C_rrrr(pi/2) = 3/8 at a0 = pi/2.
+    let a0 = newton_in_bracket(
         f,
         guess,
-        0.0,
-        FRAC_PI_2,
+        (0.0, -3.0 * e / 8.0),
+        (FRAC_PI_2, 3.0 / 8.0),
         Tolerance::default(),
         "far-field exponent",
     )?;

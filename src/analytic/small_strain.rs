@@ -22,7 +22,7 @@
 
 use crate::Number;
 use crate::error::FiberError;
-use crate::numeric::roots::{Tolerance, newton_bracketed};
+use crate::numeric::roots::{Tolerance, newton_in_bracket};
 use num_dual::{Dual, Dual64, first_derivative, implicit_derivative};
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI};
 
@@ -112,11 +112,25 @@ pub fn alpha0_c<D: Number>(eta: D) -> Result<D, FiberError> {
     let e = eta.re();
     check_eta(e)?;
     let guess = crate::asymptotic::eta_laws::alpha0_c_start(e);
-    let f = |a: f64, _: bool| {
-        let (v, d) = first_derivative(|x: Dual64| nu_c_residual(Dual64::from(e), x), a);
-        Ok((v, d))
+    let f = |a: f64, with_derivative: bool| {
+        if with_derivative {
+            Ok(first_derivative(
+                |x: Dual64| nu_c_residual(Dual64::from(e), x),
+                a,
+            ))
+        } else {
+            Ok((nu_c_residual(e, a), f64::NAN))
+        }
     };
-    let a0 = newton_bracketed(f, guess, 0.0, FRAC_PI_2, Tolerance::default(), "alpha0_c")?;
+    // The residual is -3 pi eta/16 at a0 = 0 and pi/16 at a0 = pi/2.
+    let a0 = newton_in_bracket(
+        f,
+        guess,
+        (0.0, -3.0 * PI * e / 16.0),
+        (FRAC_PI_2, PI / 16.0),
+        Tolerance::default(),
+        "alpha0_c",
+    )?;
     Ok(lift_root(
         |a: Dual<D>, eta: Dual<D>| nu_c_residual(eta, a),
         a0,

@@ -14,14 +14,14 @@
 //! `E_zz` from their first-order coefficients on; for `eps* = inf` the first-order coefficient of
 //! `nu` vanishes (tools/ref_limits.py finds the same).
 
+use crate::Number;
 use crate::analytic::small_strain::nu_c;
 use crate::asymptotic::small_strain::effective_eta;
 use crate::error::FiberError;
 use crate::law::FiberLaw;
-use crate::numeric::stress::{reduced_integrals, Deformation, Kernel};
+use crate::numeric::stress::{Deformation, Kernel, reduced_integrals};
 use crate::numeric::taylor::Taylor;
-use crate::Number;
-use num_dual::{first_derivative, Dual64, DualNum};
+use num_dual::{Dual64, DualNum, first_derivative};
 use std::f64::consts::FRAC_2_PI;
 
 /// Largest order [`small_stretch_series`] computes.
@@ -43,7 +43,11 @@ pub struct SmallStretchSeries {
 
 /// `G(e, nu) = I_22(e, -e nu)/e` on the scaled kernel.
 fn g<L: FiberLaw, D: Number>(law: &L, kernel: Kernel, e: D, nu: D) -> Result<(D, D), FiberError> {
-    let r = reduced_integrals(law, kernel, &Deformation::from_scaled_strains(e, D::one(), -nu))?;
+    let r = reduced_integrals(
+        law,
+        kernel,
+        &Deformation::from_scaled_strains(e, D::one(), -nu),
+    )?;
     Ok((r.i22, r.i11))
 }
 
@@ -55,7 +59,11 @@ fn series_n<L: FiberLaw, const N: usize>(
     let nu0 = nu_c(effective_eta(law))?;
     // G_nu(0, nu_c) by a dual number.
     let (_, g_nu) = first_derivative(
-        |nu: Dual64| g(law, kernel, Dual64::from(0.0), nu).map(|(a, _)| a).unwrap_or(Dual64::from(f64::NAN)),
+        |nu: Dual64| {
+            g(law, kernel, Dual64::from(0.0), nu)
+                .map(|(a, _)| a)
+                .unwrap_or(Dual64::from(f64::NAN))
+        },
         nu0,
     );
     if !g_nu.is_finite() || g_nu == 0.0 {

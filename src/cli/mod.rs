@@ -318,12 +318,17 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
         Command::Cell(args) => cell(args, out),
         Command::Series { law, order, json } => {
             let l = law.law()?;
-            let s = fibernet::asymptotic::series::small_stretch_series(&l, law.kernel(), order as usize)?;
+            let s = fibernet::asymptotic::series::small_stretch_series(
+                &l,
+                law.kernel(),
+                order as usize,
+            )?;
             out.push_str(&output::render_series(&s, json));
             Ok(())
         }
         Command::Figures { out: dir } => {
-            let written = fibernet::figures::render_all(&dir).map_err(|e| UserError(e.to_string()))?;
+            let written =
+                fibernet::figures::render_all(&dir).map_err(|e| UserError(e.to_string()))?;
             for m in written {
                 out.push_str(&format!("{}\n", dir.join(&m.file).display()));
             }

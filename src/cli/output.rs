@@ -266,17 +266,28 @@ pub fn render_cell(c: &CellSolution, f: Format) -> String {
 
 /// Series coefficients: JSON arrays `nu`, `lambda_x`, `rho`, `e_zz`, or a table by order.
 pub fn render_series(s: &fibernet::asymptotic::series::SmallStretchSeries, json: bool) -> String {
-    let cols: [(&str, &Vec<f64>); 4] = [("nu", &s.nu), ("lambda_x", &s.lambda_x), ("rho", &s.rho), ("e_zz", &s.e_zz)];
+    let cols: [(&str, &Vec<f64>); 4] = [
+        ("nu", &s.nu),
+        ("lambda_x", &s.lambda_x),
+        ("rho", &s.rho),
+        ("e_zz", &s.e_zz),
+    ];
     if json {
         let mut m = Map::new();
         for (k, v) in cols {
-            m.insert(k.to_string(), Value::Array(v.iter().map(|&x| number(x)).collect()));
+            m.insert(
+                k.to_string(),
+                Value::Array(v.iter().map(|&x| number(x)).collect()),
+            );
         }
         let mut out = serde_json::to_string_pretty(&Value::Object(m)).expect("json");
         out.push('\n');
         return out;
     }
-    let mut out = format!("{:>5} {:>24} {:>24} {:>24} {:>24}\n", "order", "nu", "lambda_x", "rho", "e_zz");
+    let mut out = format!(
+        "{:>5} {:>24} {:>24} {:>24} {:>24}\n",
+        "order", "nu", "lambda_x", "rho", "e_zz"
+    );
     for k in 0..s.nu.len() {
         out.push_str(&format!(
             "{k:>5} {:>24} {:>24} {:>24} {:>24}\n",

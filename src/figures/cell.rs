@@ -56,7 +56,13 @@ fn solve(
         r_max: R_FAR,
         ..CellOptions::default()
     };
-    let sol = solve_cell(&law, Kernel::Virial, CellLoad::Contraction(uc), outer, &opts)?;
+    let sol = solve_cell(
+        &law,
+        Kernel::Virial,
+        CellLoad::Contraction(uc),
+        outer,
+        &opts,
+    )?;
     Ok(Solved {
         label,
         stroke,
@@ -116,19 +122,22 @@ fn traction(law: &PaperLaw) -> Result<Vec<(f64, f64)>, FigureError> {
     }
 }
 
-/// fig:cell_fields (a): `|u|/Rc` on log-log axes, with the far-field power laws `A R^-n`.
+/// fig:cell_fields (a): `|u|/Rc` on log-log axes for `eta = 0.05`, `eta = 1` and the
+/// material-linear sheet, with the far-field slopes `-n` of the first and the last.
 fn displacement(cells: &[Solved]) -> Result<Plot, FigureError> {
-    let mut p = panel(
+    let mut p = Plot::new(
         "fig-cell_fields-a.svg",
         "fig:cell_fields (a) — displacement |u_r|/R_c, u_c/R_c = 0.3, ε* = 0.3",
         Axis::log(R_LABEL, 1.0, R_FAR),
         Axis::log("|u_r|/R_c", 1e-4, 0.5),
         Legend::LowerLeft,
-        cells,
-        |f, i| (f.r[i], f.u[i].abs()),
     );
+    let shown = |c: &&Solved| c.law.eta() == ETA_FIXED || c.law.eta() == 1.0;
+    for c in cells.iter().filter(shown) {
+        p.curve(c.curve(|f, i| (f.r[i], f.u[i].abs())));
+    }
     // Slope guides, drawn at half the far-field asymptote so that they stay visible.
-    for c in cells {
+    for c in cells.iter().filter(shown) {
         let is_guide = c.stroke == Stroke::Dashed || c.law.eta() == ETA_FIXED;
         if let (true, Some(n), Some(a)) = (is_guide, c.sol.n, c.sol.amplitude) {
             let label = if c.stroke == Stroke::Dashed {
@@ -155,7 +164,9 @@ fn exponent_panel() -> Result<Plot, FigureError> {
         Axis::lin("n", 0.0, 1.05),
         Legend::UpperLeft,
     );
-    let etas: Vec<f64> = (0..=150).map(|i| 10f64.powf(-3.0 + 3.0 * i as f64 / 150.0)).collect();
+    let etas: Vec<f64> = (0..=150)
+        .map(|i| 10f64.powf(-3.0 + 3.0 * i as f64 / 150.0))
+        .collect();
     let pts = etas
         .iter()
         .map(|&eta| Ok((eta, exponent(eta)?)))
@@ -349,5 +360,6 @@ fn plots() -> Result<Vec<Plot>, FigureError> {
 /// # Errors
 /// As [`super::render_all`].
 pub fn render_cell(dir: &Path) -> Result<Vec<Manifest>, FigureError> {
+    std::fs::create_dir_all(dir)?;
     write_all(dir, &plots()?)
 }

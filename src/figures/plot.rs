@@ -301,7 +301,13 @@ fn clip_segment(
 }
 
 /// The longest connected piece of a curve inside the box, in axis coordinates.
-fn clip_curve(points: &[(f64, f64)], x: &Axis, y: &Axis, xr: (f64, f64), yr: (f64, f64)) -> Vec<(f64, f64)> {
+fn clip_curve(
+    points: &[(f64, f64)],
+    x: &Axis,
+    y: &Axis,
+    xr: (f64, f64),
+    yr: (f64, f64),
+) -> Vec<(f64, f64)> {
     let mapped: Vec<Option<(f64, f64)>> = points
         .iter()
         .map(|&(a, b)| Some((x.to_axis(a)?, y.to_axis(b)?)))
@@ -373,7 +379,11 @@ fn decimal(v: f64, decimals: usize) -> String {
     } else {
         &s
     };
-    if s == "-0" { "0".into() } else { s.replace('-', "−") }
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.replace('-', "−")
+    }
 }
 
 /// Tick label of a linear axis spanning `span`: decimals enough for steps of about `span/10`,
@@ -386,13 +396,42 @@ pub(crate) fn linear_tick(v: f64, span: f64) -> String {
     decimal(v, decimals)
 }
 
-/// Tick label of a log axis: decimals from `0.01` to `1000`, else `10ᵉ` or `m·10ᵉ`.
+/// Tick positions of a log axis over `[lo, hi]`: `1, 2, 5` per decade over up to three decades,
+/// every decade up to eight, every few decades beyond (at most about eight labels).
+pub(crate) fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let decades = (hi / lo).log10();
+    let mantissas: &[f64] = if decades <= 1.2 {
+        &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]
+    } else if decades <= 3.2 {
+        &[1.0, 2.0, 5.0]
+    } else {
+        &[1.0]
+    };
+    let step = if decades > 8.0 {
+        (decades / 7.0).ceil() as i32
+    } else {
+        1
+    };
+    let (e0, e1) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
+    let mut out = Vec::new();
+    for e in (e0..=e1).filter(|e| e.rem_euclid(step) == 0) {
+        for m in mantissas {
+            let v = m * 10f64.powi(e);
+            if v >= lo * (1.0 - 1e-9) && v <= hi * (1.0 + 1e-9) {
+                out.push(v);
+            }
+        }
+    }
+    out
+}
+
+/// Tick label of a log axis: decimals from `0.001` to `1000`, else `10ᵉ` or `m·10ᵉ`.
 pub(crate) fn log_tick(v: f64) -> String {
     if !(v.is_finite() && v > 0.0) {
         return format!("{v}");
     }
-    if (0.0099..1000.5).contains(&v) {
-        return decimal(v, 3);
+    if (0.00099..1000.5).contains(&v) {
+        return decimal(v, 4);
     }
     let e = v.log10().floor() as i32;
     let m = v / 10f64.powi(e);
@@ -411,7 +450,12 @@ fn plot_err<E: std::fmt::Display>(e: E) -> FigureError {
 
 /// Render a panel to an SVG document; returns the document and the manifest entry.
 pub(crate) fn render(plot: &Plot) -> Result<(String, Manifest), FigureError> {
-    let xr = axis_range(&plot.x, plot.curves.iter().flat_map(|c| c.points.iter().map(|p| p.0)))?;
+    let xr = axis_range(
+        &plot.x,
+        plot.curves
+            .iter()
+            .flat_map(|c| c.points.iter().map(|p| p.0)),
+    )?;
     // A fitted y axis fits the points that the x axis shows.
     let shown = |p: &&(f64, f64)| plot.x.to_axis(p.0).is_some_and(|t| t >= xr.0 && t <= xr.1);
     let yr = axis_range(
@@ -436,21 +480,12 @@ pub(crate) fn render(plot: &Plot) -> Result<(String, Manifest), FigureError> {
     let (xlo, xhi) = (plot.x.from_axis(xr.0), plot.x.from_axis(xr.1));
     let (ylo, yhi) = (plot.y.from_axis(yr.0), plot.y.from_axis(yr.1));
     let mut svg = String::new();
+    let log = |lo: f64, hi: f64| (lo..hi).log_scale().with_key_points(log_ticks(lo, hi));
     match (plot.x.scale, plot.y.scale) {
         (Scale::Linear, Scale::Linear) => draw(plot, &clipped, &mut svg, xlo..xhi, ylo..yhi)?,
-        (Scale::Linear, Scale::Log) => {
-            draw(plot, &clipped, &mut svg, xlo..xhi, (ylo..yhi).log_scale())?
-        }
-        (Scale::Log, Scale::Linear) => {
-            draw(plot, &clipped, &mut svg, (xlo..xhi).log_scale(), ylo..yhi)?
-        }
-        (Scale::Log, Scale::Log) => draw(
-            plot,
-            &clipped,
-            &mut svg,
-            (xlo..xhi).log_scale(),
-            (ylo..yhi).log_scale(),
-        )?,
+        (Scale::Linear, Scale::Log) => draw(plot, &clipped, &mut svg, xlo..xhi, log(ylo, yhi))?,
+        (Scale::Log, Scale::Linear) => draw(plot, &clipped, &mut svg, log(xlo, xhi), ylo..yhi)?,
+        (Scale::Log, Scale::Log) => draw(plot, &clipped, &mut svg, log(xlo, xhi), log(ylo, yhi))?,
     }
     // Display the K-times canvas at SIZE (the viewBox keeps the canvas coordinates).
     let canvas = format!("<svg width=\"{}\" height=\"{}\"", SIZE.0 * K, SIZE.1 * K);
@@ -582,6 +617,17 @@ mod tests {
         assert_eq!(log_tick(1e4 * (1.0 + 1e-12)), "10⁴");
         assert_eq!(log_tick(9.999999999e5), "10⁶");
         assert_eq!(log_tick(2e-5), "2·10⁻⁵");
+        assert_eq!(log_tick(0.002), "0.002");
+    }
+
+    #[test]
+    fn log_ticks_fit_the_range() {
+        assert_eq!(
+            log_ticks(0.01, 1.0),
+            vec![0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0]
+        );
+        assert_eq!(log_ticks(1.0, 1e6).len(), 7);
+        assert!(log_ticks(1e-9, 1.0).len() <= 8);
     }
 
     #[test]

@@ -33,7 +33,12 @@ struct Path1 {
 }
 
 impl Path1 {
-    fn solve(law: PaperLaw, scale: f64, label: String, stroke: Stroke) -> Result<Self, FigureError> {
+    fn solve(
+        law: PaperLaw,
+        scale: f64,
+        label: String,
+        stroke: Stroke,
+    ) -> Result<Self, FigureError> {
         Ok(Self {
             label,
             stroke,
@@ -58,7 +63,9 @@ fn family(laws: &[(PaperLaw, String)]) -> Result<Vec<Path1>, FigureError> {
     let mut out = laws
         .iter()
         .enumerate()
-        .map(|(i, (law, label))| Path1::solve(*law, law.eps_star(), label.clone(), Stroke::Solid(i)))
+        .map(|(i, (law, label))| {
+            Path1::solve(*law, law.eps_star(), label.clone(), Stroke::Solid(i))
+        })
         .collect::<Result<Vec<_>, _>>()?;
     out.push(Path1::solve(
         PaperLaw::material_linear(),
@@ -95,10 +102,12 @@ fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
 /// fig:constitutive, the single-fiber law `T(e)/c0` for several `eta` at `eps* = 0.3`.
 fn constitutive() -> Result<Plot, FigureError> {
     let (lo, hi) = (-0.3, 0.2);
-    let grid: Vec<f64> = (0..=260).map(|i| lo + (hi - lo) * i as f64 / 260.0).collect();
+    let grid: Vec<f64> = (0..=260)
+        .map(|i| lo + (hi - lo) * i as f64 / 260.0)
+        .collect();
     let mut p = Plot::new(
         "fig-constitutive.svg",
-        "fig:constitutive — single-fiber tension, ε* = 0.3",
+        "fig:constitutive — single-fiber tension, ε* = 0.3 (taut branch common to all η)",
         Axis::lin("fiber strain ε_f", lo, hi),
         Axis::lin("T(ε_f)/c₀", -0.35, 2.0),
         Legend::UpperLeft,
@@ -160,7 +169,13 @@ fn against_eta(
     label: &str,
     f: fn(f64) -> Result<f64, crate::FiberError>,
 ) -> Result<Plot, FigureError> {
-    let mut p = Plot::new(file, title, Axis::log("η", 0.01, 1.0), y, Legend::UpperRight);
+    let mut p = Plot::new(
+        file,
+        title,
+        Axis::log("η", 0.01, 1.0),
+        y,
+        Legend::UpperRight,
+    );
     let pts = log_grid(0.01, 1.0, 121)
         .into_iter()
         .map(|eta| Ok((eta, f(eta)?)))
@@ -224,7 +239,7 @@ fn plots() -> Result<Vec<Plot>, FigureError> {
         "fig-poisson-b.svg",
         "fig:poisson (b) — Poisson ratio, ε* = 0.3",
         x(),
-        Axis::lin_auto("ν"),
+        Axis::lin("ν", 0.0, 6.2),
         Legend::UpperLeft,
         &by_eta,
         |p, x| (x, p.nu),
@@ -258,8 +273,8 @@ fn plots() -> Result<Vec<Plot>, FigureError> {
         "fig-geometrical-c.svg",
         "fig:geometrical (c) — buckled fraction f_b, ε* = 0.3",
         x(),
-        Axis::lin("f_b", 0.0, 1.0),
-        Legend::LowerLeft,
+        Axis::lin("f_b", 0.25, 1.0),
+        Legend::UpperRight,
         &by_eta,
         |p, x| (x, p.fb),
     ));
@@ -306,5 +321,6 @@ fn plots() -> Result<Vec<Plot>, FigureError> {
 /// # Errors
 /// As [`super::render_all`].
 pub fn render_uniaxial(dir: &Path) -> Result<Vec<Manifest>, FigureError> {
+    std::fs::create_dir_all(dir)?;
     write_all(dir, &plots()?)
 }

@@ -126,18 +126,37 @@ where
         let step = (x_new - x).abs();
         dx = step;
         let h = tol.abs + tol.rel * x_new.abs();
+        if width <= h {
+            // The bracket itself (ends of opposite sign) is within the tolerance.
+            return Ok(x_new);
+        }
+        let (x_prev, f_prev) = (x, fx);
         x = x_new;
-        if step <= h || width <= h {
-            return confirm(&mut f, x, h, solver);
+        if step <= h {
+            return confirm(&mut f, x, h, (x_prev, f_prev), solver);
         }
     }
     Err(fail("300 steps without convergence".into()))
 }
 
-fn confirm<F>(f: &mut F, x: f64, h: f64, solver: &'static str) -> Result<f64, FiberError>
+fn confirm<F>(
+    f: &mut F,
+    x: f64,
+    h: f64,
+    (x_prev, f_prev): (f64, f64),
+    solver: &'static str,
+) -> Result<f64, FiberError>
 where
     F: FnMut(f64, bool) -> Result<(f64, f64), FiberError>,
 {
+    // Cheapest proof: the last evaluated point x_prev is within h of x; one evaluation just past
+    // x, away from x_prev, with the opposite sign brackets the root in a 2h-wide interval.
+    let d = if x >= x_prev { 1.0 } else { -1.0 };
+    let reach = h.max((x - x_prev).abs()).max(4.0 * f64::EPSILON * x.abs());
+    let (fa, _) = f(x + d * reach, false)?;
+    if fa == 0.0 || fa.signum() != f_prev.signum() {
+        return Ok(x);
+    }
     let (fx, _) = f(x, false)?;
     if fx == 0.0 {
         return Ok(x);
