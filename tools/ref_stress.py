@@ -59,8 +59,10 @@ Method
 * Uniaxial: solve I22(lz, exp(x)) = 0 for x = ln(lx) by safeguarded Newton (bracket kept, bisection
   fallback); dI22/dx is integrated alongside I22 (differentiation under the integral sign: the
   integrand is continuous at a0 since T(0) = 0, so the moving kink adds no boundary term).
-  Stage 1 at dps 20 (|dx| < 1e-14|x|), stage 2 at dps 40 (|dx| < 1e-36|x|); then a sign change of
-  I22 is asserted at x(1 -+ 1e-30).  Validation: Newton again at dps 60 (ratio 4) from the dps-40 root.
+  Stage 1 at dps 20 (until |dx| < 1e-14|x|), stage 2 at dps 40 (until the Newton step |dx| <
+  1e-22|x|, the step is then taken: quadratic convergence leaves an error ~ dx^2), then a sign
+  change of I22 is asserted at x(1 -+ 1e-30).  Validation: Newton again at dps 60 (ratio 4) from
+  the dps-40 root (until |dx| < 1e-32|x|).
   Tangent modulus e_tangent = dSigma_zz/dlz along the equilibrium path by implicit differentiation
   with ANALYTIC partial derivatives integrated by the same quadrature (not finite differences):
       dSzz/dlz = dSzz/dl1 + dSzz/dx * dx/dlz,  dx/dlz = -(dI22/dl1)/(dI22/dx),
@@ -76,7 +78,10 @@ Method
   extra key: Sigma11 < 0 in the all-buckled case).  eps_star = null means eps* = inf.
 
 Cases: as listed in the brief (see build_stress_cases / build_uniaxial_cases); the "unit" kernel
-only where l2/l1 >= 1e-6.  No case was dropped.
+only where l2/l1 >= 1e-6.  No case was dropped: 188 stress records, 76 uniaxial records.
+Runtime: about 8.5 min of CPU on one core (pure-Python mpmath backend); the most expensive case is
+uniaxial (eta, eps*) = (0.05, 1.0) at X = 0.99999, where ln lx = -4933 and the buckled-side layer
+needs ~2100 geometric decades (about 6 min of the total).
 """
 
 import json
@@ -501,6 +506,10 @@ def I22_and_slope(law, e1, x, ratio):
     return r['i22'], r['d22_x']
 
 
+def I22_only(law, e1, x, ratio):
+    return integrals(Geo(e1, x=x), law, 1, ['i22'], ratio=ratio)['i22']
+
+
 def newton_root(law, e1, x0, rtol, ratio, lo=None, hi=None, maxit=200):
     """Safeguarded Newton on g(x) = I22(lz, e^x), increasing in x; g(0) > 0."""
     if hi is None:
@@ -560,15 +569,15 @@ def solve_uniaxial(law, e1f, xguess):
         x1 = newton_root(law, e1, mpf(xguess), mpf('1e-14'), 10)
     with mp.workdps(PRIMARY_DPS):
         e1 = mpf(e1f)
-        x2 = newton_root(law, e1, +x1, mpf('1e-36'), 10)
+        x2 = newton_root(law, e1, +x1, mpf('1e-22'), 10)
         # sign change around the root
-        ga, _ = I22_and_slope(law, e1, x2 * (1 + mpf('1e-30')), 10)  # x2 < 0: more negative
-        gb, _ = I22_and_slope(law, e1, x2 * (1 - mpf('1e-30')), 10)
+        ga = I22_only(law, e1, x2 * (1 + mpf('1e-30')), 10)  # x2 < 0: more negative
+        gb = I22_only(law, e1, x2 * (1 - mpf('1e-30')), 10)
         assert ga < 0 < gb, "no sign change around the root"
         prim = uniaxial_outputs(law, e1, x2, 10)
     with mp.workdps(VALID_DPS):
         e1 = mpf(e1f)
-        x3 = newton_root(law, e1, +x2, mpf('1e-55'), 4)
+        x3 = newton_root(law, e1, +x2, mpf('1e-32'), 4)
         val = uniaxial_outputs(law, e1, x3, 4)
     return prim, val, float(x1)
 
