@@ -126,7 +126,7 @@ impl Axis {
         }
     }
 
-    fn from_axis(&self, t: f64) -> f64 {
+    fn value_at(&self, t: f64) -> f64 {
         match self.scale {
             Scale::Linear => t,
             Scale::Log => 10f64.powf(t),
@@ -465,20 +465,24 @@ pub(crate) fn render(plot: &Plot) -> Result<(String, Manifest), FigureError> {
             .flat_map(|c| c.points.iter().filter(shown).map(|p| p.1)),
     )?;
     // Curves in data coordinates, clipped; those with fewer than two points are not drawn.
-    let clipped: Vec<(Option<&str>, Stroke, Vec<(f64, f64)>)> = plot
+    let clipped: Vec<Drawn<'_>> = plot
         .curves
         .iter()
         .map(|c| {
             let pts = clip_curve(&c.points, &plot.x, &plot.y, xr, yr)
                 .into_iter()
-                .map(|(a, b)| (plot.x.from_axis(a), plot.y.from_axis(b)))
+                .map(|(a, b)| (plot.x.value_at(a), plot.y.value_at(b)))
                 .collect::<Vec<_>>();
-            (c.label.as_deref(), c.stroke, pts)
+            Drawn {
+                label: c.label.as_deref(),
+                stroke: c.stroke,
+                points: pts,
+            }
         })
-        .filter(|c| c.2.len() > 1)
+        .filter(|c| c.points.len() > 1)
         .collect();
-    let (xlo, xhi) = (plot.x.from_axis(xr.0), plot.x.from_axis(xr.1));
-    let (ylo, yhi) = (plot.y.from_axis(yr.0), plot.y.from_axis(yr.1));
+    let (xlo, xhi) = (plot.x.value_at(xr.0), plot.x.value_at(xr.1));
+    let (ylo, yhi) = (plot.y.value_at(yr.0), plot.y.value_at(yr.1));
     let mut svg = String::new();
     let log = |lo: f64, hi: f64| (lo..hi).log_scale().with_key_points(log_ticks(lo, hi));
     match (plot.x.scale, plot.y.scale) {
@@ -500,16 +504,21 @@ pub(crate) fn render(plot: &Plot) -> Result<(String, Manifest), FigureError> {
         file: plot.file.clone(),
         title: plot.title.clone(),
         series: clipped.len(),
-        legend_entries: clipped.iter().filter(|c| c.0.is_some()).count(),
+        legend_entries: clipped.iter().filter(|c| c.label.is_some()).count(),
     };
     Ok((format!("{XML_HEADER}{svg}"), manifest))
 }
 
-type Drawn<'a> = [(Option<&'a str>, Stroke, Vec<(f64, f64)>)];
+/// A curve as drawn: clipped, in data coordinates.
+struct Drawn<'a> {
+    label: Option<&'a str>,
+    stroke: Stroke,
+    points: Vec<(f64, f64)>,
+}
 
 fn draw<XS, YS>(
     plot: &Plot,
-    curves: &Drawn<'_>,
+    curves: &[Drawn<'_>],
     out: &mut String,
     xs: XS,
     ys: YS,
@@ -565,17 +574,18 @@ where
         .draw()
         .map_err(plot_err)?;
     let mut any_label = false;
-    for (label, stroke, pts) in curves {
+    for c in curves {
+        let stroke = c.stroke;
         let anno = chart
             .draw_series(LineSeries::new(
-                pts.iter().copied(),
+                c.points.iter().copied(),
                 stroke.style(CURVE_WIDTH),
             ))
             .map_err(plot_err)?;
-        if let Some(l) = label {
+        if let Some(l) = c.label {
             any_label = true;
             let sample = stroke.style(LEGEND_WIDTH);
-            anno.label(*l).legend(move |(x, y)| {
+            anno.label(l).legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + (26 * K) as i32, y)], sample)
             });
         }

@@ -239,7 +239,7 @@ fn plots() -> Result<Vec<Plot>, FigureError> {
         "fig-poisson-b.svg",
         "fig:poisson (b) — Poisson ratio, ε* = 0.3",
         x(),
-        Axis::lin("ν", 0.0, 6.2),
+        Axis::lin("ν", 0.0, 7.0),
         Legend::UpperLeft,
         &by_eta,
         |p, x| (x, p.nu),
