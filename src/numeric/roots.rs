@@ -91,7 +91,8 @@ where
     }
     // Orient so that f(a) < 0 < f(b).
     let (mut a, mut b) = if flo < 0.0 { (lo, hi) } else { (hi, lo) };
-    let mut x = if x0 > lo.min(hi) && x0 < lo.max(hi) {
+    // Start at x0 if it lies in the closed bracket (a good start is often a bracket end).
+    let mut x = if x0 >= lo.min(hi) && x0 <= lo.max(hi) {
         x0
     } else {
         0.5 * (lo + hi)

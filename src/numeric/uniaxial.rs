@@ -169,36 +169,45 @@ fn solve_from<L: FiberLaw>(
         }
     };
     let x0 = x0.min(-f64::MIN_POSITIVE);
-    let (f0, _) = residual(x0, false)?;
-    let (lo, hi) = if f0 < 0.0 {
-        // Search upward for a positive residual; x = 0 always is (every fiber taut).
-        let mut d = (0.25 * x0.abs()).max(1e-300);
-        loop {
-            let hi = (x0 + d).min(0.0);
-            let (fh, _) = residual(hi, false)?;
-            if fh >= 0.0 || hi == 0.0 {
-                break ((x0, f0), (hi, fh));
-            }
-            d *= 4.0;
-        }
+    // One Newton step from the start gives the scale of the search for the bracket: try twice
+    // the step past the start, then widen by 4 until the residual changes sign. The root lies
+    // below x = 0, where every fiber is taut and the residual is positive.
+    let (f0, df0) = residual(x0, true)?;
+    if f0 == 0.0 {
+        return assemble(law, kernel, e1, reduced, x0);
+    }
+    let newton = -f0 / df0;
+    let dir = if f0 > 0.0 { -1.0 } else { 1.0 };
+    let mut d = if newton.is_finite() && newton * dir > 0.0 {
+        2.0 * newton.abs()
     } else {
-        let mut d = (0.25 * x0.abs()).max(1e-3 * e1).max(1e-300);
-        loop {
-            let lo = x0 - d;
-            if lo < -1e200 {
-                return Err(FiberError::NoConvergence {
-                    solver: "uniaxial",
-                    reason: "no lateral stretch makes the lateral stress vanish".into(),
-                });
-            }
-            let (fl, _) = residual(lo, false)?;
-            if fl < 0.0 {
-                break ((lo, fl), (x0, f0));
-            }
-            d *= 4.0;
+        (0.25 * x0.abs()).max(1e-3 * e1)
+    }
+    .max(4.0 * f64::EPSILON * x0.abs())
+    .max(1e-300);
+    let (lo, hi) = loop {
+        let xt = (x0 + dir * d).min(0.0);
+        if xt < -1e200 {
+            return Err(FiberError::NoConvergence {
+                solver: "uniaxial",
+                reason: "no lateral stretch makes the lateral stress vanish".into(),
+            });
         }
+        let (ft, _) = residual(xt, false)?;
+        if ft == 0.0 {
+            return assemble(law, kernel, e1, reduced, xt);
+        }
+        if ft.signum() != f0.signum() || xt == 0.0 {
+            break if dir < 0.0 {
+                ((xt, ft), (x0, f0))
+            } else {
+                ((x0, f0), (xt, ft))
+            };
+        }
+        d *= 4.0;
     };
-    let x = newton_in_bracket(residual, x0, lo, hi, Tolerance::default(), "uniaxial")?;
+    let start = if newton.is_finite() { x0 + newton } else { x0 };
+    let x = newton_in_bracket(residual, start, lo, hi, Tolerance::default(), "uniaxial")?;
     assemble(law, kernel, e1, reduced, x)
 }
 
