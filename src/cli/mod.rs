@@ -4,7 +4,7 @@ mod output;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use fibernet::analytic::limits::limits;
-use fibernet::numeric::uniaxial::{UniaxialInput, solve_uniaxial, sweep_uniaxial};
+use fibernet::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
 use fibernet::{FiberError, Kernel, PaperLaw};
 use output::{Format, Record};
 
@@ -430,7 +430,25 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
                 ));
             }
         };
-        let pts = sweep_uniaxial(&law, kernel, n as usize, scale)?;
+        // Progress on stderr for long sweeps, only when a person is watching.
+        let show = n >= 50_000 && std::io::IsTerminal::is_terminal(&std::io::stderr());
+        let mut last = 0;
+        let pts = fibernet::numeric::uniaxial::sweep_uniaxial_with_progress(
+            &law,
+            kernel,
+            n as usize,
+            scale,
+            |done, total| {
+                let pct = 100 * done / total;
+                if show && pct >= last + 5 {
+                    last = pct;
+                    eprint!("\rsweep: {pct:3}% ({done}/{total})");
+                    if done == total {
+                        eprintln!();
+                    }
+                }
+            },
+        )?;
         let recs: Vec<Record> = pts.iter().map(output::uniaxial_record).collect();
         out.push_str(&output::render_many(&recs, format, "points"));
         return Ok(());

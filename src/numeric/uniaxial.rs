@@ -288,6 +288,20 @@ pub fn sweep_uniaxial<L: FiberLaw>(
     n: usize,
     scale: f64,
 ) -> Result<Vec<UniaxialPoint>, FiberError> {
+    sweep_uniaxial_with_progress(law, kernel, n, scale, |_, _| {})
+}
+
+/// [`sweep_uniaxial`], calling `progress(done, total)` after each point (for long sweeps).
+///
+/// # Errors
+/// As [`sweep_uniaxial`].
+pub fn sweep_uniaxial_with_progress<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    n: usize,
+    scale: f64,
+    mut progress: impl FnMut(usize, usize),
+) -> Result<Vec<UniaxialPoint>, FiberError> {
     if n == 0 {
         return Err(FiberError::OutOfRange {
             name: "sweep",
@@ -304,9 +318,9 @@ pub fn sweep_uniaxial<L: FiberLaw>(
     }
     let lock = law.lock_strain();
     let mut out: Vec<UniaxialPoint> = Vec::with_capacity(n);
-    for xr in sweep_points(n) {
+    for (i, xr) in sweep_points(n).into_iter().enumerate() {
         let e1 = scale * xr;
-        let reduced = lock.map(|es| e1 / es);
+        let reduced = lock.map(|es| if scale == es { xr } else { e1 / es });
         let p = match out.last() {
             Some(prev) => {
                 let x0 = prev.ln_lambda_x + prev.dln_lambda_x * (e1 - prev.strain);
@@ -318,6 +332,7 @@ pub fn sweep_uniaxial<L: FiberLaw>(
             }
         };
         out.push(p);
+        progress(i + 1, n);
     }
     Ok(out)
 }
