@@ -186,8 +186,35 @@ def bary_interp(x, fvals, xe):
     return num / den
 
 
+def cheb_wall(N, S):
+    """Collocation for the bounded disc on s in [0, S] with the wall map
+        s = S (xi + xi^2 - xi^3),  xi = (1 - x)/2 in [0, 1],  S - s = S (1 - xi)^2 (1 + xi),
+    (ds/dxi = S at the cell, 0 at the wall), so that the half-integer powers (S - s)^(k/2) of
+    the solution at the wall become polynomial in xi.  d/ds = (1/s'(xi)) d/dxi at xi < 1; at the
+    wall node d/ds = (d^2/dxi^2)/s''(1), s''(1) = -4S (l'Hopital; the solution has d/dxi = 0 there)."""
+    key = ('wall', N, str(S), mp.prec)
+    if key in _cheb_cache:
+        return _cheb_cache[key]
+    _, x, Ds_lin, _ = cheb(N, mpf(1))      # d/dxi for xi = s/1 in [0, 1] (xi = (1 - x)/2)
+    xi = [(1 - v) / 2 for v in x]
+    D2 = [matvec(Ds_lin, [Ds_lin[k][j] for k in range(N + 1)]) for j in range(N + 1)]  # columns
+    Ds = []
+    for i in range(N + 1):
+        if i < N:
+            sp = S * (1 - xi[i]) * (1 + 3 * xi[i])
+            Ds.append([Ds_lin[i][j] / sp for j in range(N + 1)])
+        else:
+            Ds.append([D2[j][N] / (-4 * S) for j in range(N + 1)])
+    s = [S * (v + v * v - v * v * v) for v in xi]
+    s[N] = +S
+    Df = np.array([[float(v) for v in row] for row in Ds])
+    out = (s, x, Ds, Df)
+    _cheb_cache[key] = out
+    return out
+
+
 class Problem:
-    def __init__(self, eta, eps_star, kernel, uc, outer, L=None, N=64, qdeg=5):
+    def __init__(self, eta, eps_star, kernel, uc, outer, L=None, N=64, qdeg=5, wallmap=True):
         self.law = Law(eta, eps_star)
         self.p = 1 if kernel == 'virial' else 2
         self.uc = mpf(uc)
@@ -199,7 +226,29 @@ class Problem:
             self.L = mpmath.log(mpf(outer))
         self.N = N
         self.qdeg = qdeg
-        self.s, self.x, self.D, self.Df = cheb(N, self.L)
+        self.wallmap = wallmap and outer is not None
+        if self.wallmap:
+            self.s, self.x, self.D, self.Df = cheb_wall(N, self.L)
+        else:
+            self.s, self.x, self.D, self.Df = cheb(N, self.L)
+
+    def x_of_s(self, s):
+        """Chebyshev coordinate x in [-1, 1] of the point s."""
+        if not self.wallmap:
+            return 1 - 2 * s / self.L
+        t = s / self.L
+        if t >= 1:
+            return mpf(-1)
+        # 1 - t = e^2 (2 - e), e = 1 - xi: fixed point e = sqrt((1 - t)/(2 - e)) (contraction)
+        e = mpmath.sqrt((1 - t) / 2)
+        for _ in range(400):
+            e_new = mpmath.sqrt((1 - t) / (2 - e))
+            if abs(e_new - e) <= mpf(10) ** (-mp.dps - 3):
+                break
+            e = e_new
+        e = e_new
+        assert abs(e * e * (2 - e) - (1 - t)) < mpf(10) ** (-mp.dps + 3)
+        return 2 * e - 1
 
     def initial_guess(self):
         beta = self.n + 1
@@ -291,10 +340,42 @@ class Problem:
                 return E
         raise RuntimeError('Newton did not converge')
 
+    def solve_cold(self, log=None):
+        """Newton from the power-law (or annulus-like) guess; if that guess comes closer than
+        eps*/2 to the lock at the cell, continue in the contraction uc/m, 2uc/m, ..., uc."""
+        uc = self.uc
+        m = 1
+        while self.law.eps is not None and self.n * uc / m > self.law.eps / 2:
+            m *= 2
+        E = None
+        try:
+            for j in range(1, m + 1):
+                self.uc = uc * j / m
+                if E is None:
+                    E = self.initial_guess()
+                else:
+                    E = [v * mpf(j) / (j - 1) for v in E]
+                if log and m > 1:
+                    log('   continuation uc = %s' % mpmath.nstr(self.uc, 6))
+                E = self.solve(E0=E, log=log)
+        finally:
+            self.uc = uc
+        return E
+
+    def interp_from(self, other, E_other):
+        """Initial guess on this grid from another converged solution (spectral interpolation)."""
+        out = []
+        for s in self.s:
+            if s <= other.L:
+                out.append(bary_interp(other.x, E_other, other.x_of_s(s)))
+            else:  # beyond the other domain (infinite sheet): continue with the power law
+                out.append(E_other[-1] * mpmath.exp(-(other.n + 1) * (s - other.L)))
+        return out
+
     def point(self, E, R):
         """Spectral interpolation of ep and d ep/ds at R (R/Rc), then the exact local stress."""
         s = mpmath.log(mpf(R))
-        xe = 1 - 2 * s / self.L
+        xe = self.x_of_s(s)
         dE = matvec(self.D, E)
         ep = bary_interp(self.x, E, xe)
         dep = bary_interp(self.x, dE, xe)
@@ -304,3 +385,270 @@ class Problem:
         lp = 1 + ep
         return {'u': ep * mpf(R), 'lambda_r': lr, 'k': lr / lp, 'sigma_rr': Srr, 'sigma_pp': Spp,
                 'ep': ep, 'er': er}
+
+
+# ----------------------------------------------------------------------------------------------
+# driver
+# ----------------------------------------------------------------------------------------------
+
+R_INF = [1, 2, 5, 10, 30, 100]
+R_DISC = [1, 2, 5, 10, 30, 55]
+
+# (eta, eps_star (None = inf), kernel, contraction uc/Rc, outer (None = infinite sheet))
+CASES = [
+    (0.05, 0.3, 'virial', 0.3, None),
+    (1.0, 0.3, 'virial', 0.3, None),
+    (1.0, None, 'virial', 0.3, None),
+    (0.05, 0.3, 'virial', 0.1, None),
+    (0.2, 1.0, 'virial', 0.5, None),
+    (0.5, None, 'virial', 0.05, None),
+    (0.05, 0.3, 'unit', 0.3, None),
+    (1.0, 0.3, 'unit', 0.3, None),
+    (1.0, None, 'unit', 0.3, None),
+    (0.05, 0.3, 'virial', 0.3, 55.0),
+    (1.0, None, 'virial', 0.3, 55.0),
+]
+
+# primary discretisation and the validation variants: (label, N, log10(R_L), qdeg, wallmap)
+PRIMARY_INF = ('primary', 192, 10, 5, False)
+VARIANTS_INF = [('N=160', 160, 10, 5, False),
+                ('R_L=1e8,N=160', 160, 8, 5, False),
+                ('R_L=1e12,N=232', 232, 12, 5, False),
+                ('qdeg=6 (96 nodes/side)', 192, 10, 6, False)]
+PRIMARY_DISC = ('primary', 128, None, 5, True)
+VARIANTS_DISC = [('N=96', 96, None, 5, True),
+                 ('N=160', 160, None, 5, True),
+                 ('qdeg=6 (96 nodes/side)', 128, None, 6, True)]
+# cross-check only (not in 'digits'): plain Chebyshev in s, no wall map (algebraic convergence)
+CROSS_DISC = ('no wall map, N=192', 192, None, 5, False)
+OUT_DIGITS = 22
+DIGITS_CAP = 25
+
+
+def make_problem(case, N, LR, qdeg, wallmap=False):
+    eta, eps, kernel, uc, outer = case
+    L = None if outer is not None else mpmath.log(mpf(10) ** LR)
+    return Problem(eta, eps, kernel, uc, outer, L=L, N=N, qdeg=qdeg, wallmap=wallmap)
+
+
+def outputs(P, E, radii):
+    c = P.point(E, 1)
+    out = {'k_c': c['k'], 'lambda_r_c': c['lambda_r'], 'traction': c['sigma_rr'], 'fields': {}}
+    for key in ('u', 'lambda_r', 'k', 'sigma_rr', 'sigma_pp'):
+        out['fields'][key] = []
+    for R in radii:
+        v = P.point(E, R)
+        for key in out['fields']:
+            out['fields'][key].append(v[key])
+    return out
+
+
+def flat(o):
+    vals = [('k_c', o['k_c']), ('lambda_r_c', o['lambda_r_c']), ('traction', o['traction'])]
+    for key, lst in o['fields'].items():
+        for i, v in enumerate(lst):
+            vals.append(('%s[%d]' % (key, i), v))
+    return vals
+
+
+def rel(a, b):
+    if a == b:
+        return mpf(0)
+    return abs(a - b) / max(abs(a), abs(b))
+
+
+def digits_of(r):
+    if r == 0:
+        return float(DIGITS_CAP)
+    return min(float(DIGITS_CAP), float(-mpmath.log10(r)))
+
+
+def s_(v):
+    return mpmath.nstr(v, OUT_DIGITS, strip_zeros=False)
+
+
+def run_case(case, log):
+    eta, eps, kernel, uc, outer = case
+    radii = R_DISC if outer is not None else R_INF
+    prim = PRIMARY_DISC if outer is not None else PRIMARY_INF
+    variants = VARIANTS_DISC if outer is not None else VARIANTS_INF
+    t0 = time.time()
+    P = make_problem(case, *prim[1:])
+    assert P.wallmap == prim[4]
+    E = P.solve_cold()
+    o = outputs(P, E, radii)
+    log('  %-24s k_c = %s  lambda_r_c = %s  traction = %s  (%.0fs)' % (
+        prim[0], mpmath.nstr(o['k_c'], 20), mpmath.nstr(o['lambda_r_c'], 20),
+        mpmath.nstr(o['traction'], 20), time.time() - t0))
+    worst_k = mpf(0)
+    worst_all = mpf(0)
+    var_report = []
+    cross = [CROSS_DISC] if outer is not None else []
+    for (label, N, LR, q, wm) in variants + cross:
+        t1 = time.time()
+        Q = make_problem(case, N, LR, q, wm)
+        EQ = Q.solve(E0=Q.interp_from(P, E))
+        oq = outputs(Q, EQ, radii)
+        rk = rel(o['k_c'], oq['k_c'])
+        ra = max(rel(a[1], b[1]) for a, b in zip(flat(o), flat(oq)))
+        is_cross = (label, N, LR, q, wm) in cross
+        if not is_cross:
+            worst_k = max(worst_k, rk)
+            worst_all = max(worst_all, ra)
+        var_report.append({'variant': label + (' [cross-check, not in digits]' if is_cross else ''),
+                           'k_c': s_(oq['k_c']), 'digits_k_c': round(digits_of(rk), 2),
+                           'digits_all': round(digits_of(ra), 2)})
+        log('  %-24s k_c = %s  digits(k_c) %.1f  digits(all outputs) %.1f  (%.0fs)' % (
+            label, mpmath.nstr(oq['k_c'], 20), digits_of(rk), digits_of(ra), time.time() - t1))
+    res = {
+        'eta': eta, 'eps_star': eps, 'kernel': kernel, 'outer': outer, 'contraction': uc,
+        'k_c': s_(o['k_c']), 'lambda_r_c': s_(o['lambda_r_c']), 'traction': s_(o['traction']),
+    }
+    if outer is None:
+        res['n'] = s_(P.n)
+    res['fields'] = {'r': [float(R) for R in radii]}
+    for key, lst in o['fields'].items():
+        res['fields'][key] = [s_(v) for v in lst]
+    res['digits'] = round(digits_of(worst_k), 2)
+    res['digits_all_outputs'] = round(digits_of(worst_all), 2)
+    res['discretisation'] = {'N': prim[1], 'R_L': None if prim[2] is None else float(10 ** prim[2]),
+                             'wall_map': prim[4],
+                             'gauss_nodes_per_side': 3 * 2 ** (prim[3] - 1), 'dps': DPS}
+    res['validation'] = var_report
+    return res, P, E, o
+
+
+def energy_W(law, x, y, qdeg):
+    """W = (2/pi) int_0^{pi/2} U(e(a)) da (per reference area), split at a0."""
+    A = x * (2 + x)
+    B = y * (2 + y)
+    pieces = [(mpf(0), mp.pi / 2)]
+    if A * B < 0:
+        a0 = mpmath.atan2(mpmath.sqrt(abs(A)), mpmath.sqrt(abs(B)))
+        pieces = [(mpf(0), a0), (a0, mp.pi / 2)]
+    W = mpf(0)
+    for (lo, hi) in pieces:
+        h = (hi - lo) / 2
+        c = (hi + lo) / 2
+        for (t, w) in gl_nodes(qdeg):
+            ca, sa = mpmath.cos_sin(c + h * t)
+            q = A * ca * ca + B * sa * sa
+            e = q / (mpmath.sqrt(1 + q) + 1)
+            if e < 0:
+                U = law.eta * e * e / 2
+            elif law.eps is None:
+                U = e * e / 2
+            else:
+                u = e / law.eps
+                U = law.eps ** 2 * (u / (1 - u) + mpmath.log(1 - u))
+            W += w * h * U
+    return 2 / mp.pi * W
+
+
+def energy_check(log):
+    """Virial stress = energy derivative: Sigma_rr = (dW/dlr)/lp, Sigma_pp = (dW/dlp)/lr (4th-order
+    central differences, step 1e-6 min(|x|, |y|), dps 30: truncation ~1e-24, rounding ~1e-24); analytic partials
+    of local_stress against central differences as well."""
+    worst = mpf(0)
+    for (eta, eps) in ((0.05, 0.3), (1.0, 0.3), (1.0, None), (0.2, 1.0), (0.5, None)):
+        law = Law(eta, eps)
+        for (x, y) in (('0.1', '-0.2'), ('0.25', '-0.45'), ('1e-3', '-2e-3'), ('0.02', '0.01')):
+            x = mpf(x)
+            y = mpf(y)
+            h = mpf('1e-6') * min(abs(x), abs(y))
+            if law.eps is not None and x >= law.eps:
+                continue
+
+            def d4(f, v):
+                return (-f(v + 2 * h) + 8 * f(v + h) - 8 * f(v - h) + f(v - 2 * h)) / (12 * h)
+            S = local_stress(law, 1, x, y, 6)
+            Wx = d4(lambda v: energy_W(law, v, y, 6), x)
+            Wy = d4(lambda v: energy_W(law, x, v, 6), y)
+            worst = max(worst, rel(S[0], Wx / (1 + y)), rel(S[1], Wy / (1 + x)))
+            for p in (1, 2):
+                S = local_stress(law, p, x, y, 6)
+                fx = [d4(lambda v: local_stress(law, p, v, y, 6, False)[i], x) for i in (0, 1)]
+                fy = [d4(lambda v: local_stress(law, p, x, v, 6, False)[i], y) for i in (0, 1)]
+                scale = max(abs(v) for v in S[2:])
+                for (an, fd) in zip((S[2], S[4], S[3], S[5]), fx + fy):
+                    worst = max(worst, abs(an - fd) / scale)
+    log('energy / partial-derivative self-check: worst relative difference %s' % mpmath.nstr(worst, 3))
+    assert worst < mpf('1e-18')
+
+
+def main():
+    t_start = time.time()
+
+    def log(msg):
+        print(msg, flush=True)
+
+    log('ref_cell.py: mp.dps = %d' % DPS)
+    n05 = far_field_n(0.05)
+    log('n(0.05) = %s   n(1) = %s' % (mpmath.nstr(n05, 20), mpmath.nstr(far_field_n(1.0), 20)))
+    assert abs(n05 - mpf('0.2826')) < mpf('5e-5')
+    energy_check(log)
+    results = []
+    extra = {}
+    for case in CASES:
+        log('case eta=%r eps*=%r kernel=%s uc=%r outer=%r' % (case[0], case[1], case[2], case[3], case[4]))
+        res, P, E, o = run_case(case, log)
+        results.append(res)
+        if case == (0.05, 0.3, 'virial', 0.3, None):
+            # the public 11-digit checkpoint corresponds to a far field truncated at R = 1e5
+            t1 = time.time()
+            Q = make_problem(case, 112, 5, 5)
+            EQ = Q.solve(E0=Q.interp_from(P, E))
+            kq = Q.point(EQ, 1)['k']
+            extra['k_c_truncated_R_L_1e5'] = s_(kq)
+            log('  %-24s k_c = %s  (truncated far field, R_L = 1e5; %.0fs)' % (
+                'R_L=1e5,N=112', mpmath.nstr(kq, 20), time.time() - t1))
+            res['k_c_far_field_truncated_at_1e5'] = s_(kq)
+
+    # ---- checkpoints ----------------------------------------------------------------------
+    def get(eta, eps, kernel, uc, outer):
+        for r in results:
+            if (r['eta'], r['eps_star'], r['kernel'], r['contraction'], r['outer']) == (eta, eps, kernel, uc, outer):
+                return r
+        raise KeyError
+
+    kc = lambda *c: mpf(get(*c)['k_c'])
+    lrc = lambda *c: mpf(get(*c)['lambda_r_c'])
+    assert round(float(kc(0.05, 0.3, 'virial', 0.3, None)), 4) == 1.5187
+    assert round(float(kc(1.0, 0.3, 'virial', 0.3, None)), 4) == 1.6419
+    assert round(float(kc(1.0, None, 'virial', 0.3, None)), 4) == 1.8205
+    assert round(float(lrc(1.0, None, 'virial', 0.3, None)), 4) == 1.2743
+    # 11-digit checkpoint: reproduced exactly by the R_L = 1e5 truncation; the converged
+    # infinite-sheet value lies 1.6e-11 below it (truncation error of the checkpoint itself).
+    k11 = mpf('1.51869942209')
+    assert abs(mpf(extra['k_c_truncated_R_L_1e5']) - k11) < mpf('5e-12')
+    assert abs(kc(0.05, 0.3, 'virial', 0.3, None) - k11) < mpf('2e-11')
+    assert round(float(lrc(0.05, 0.3, 'unit', 0.3, None)), 2) == 1.07
+    assert round(float(lrc(1.0, None, 'unit', 0.3, None)), 2) == 1.33
+    assert round(float(kc(0.05, 0.3, 'unit', 0.3, None)), 2) == 1.52
+    assert round(float(kc(1.0, 0.3, 'unit', 0.3, None)), 2) == 1.66
+    assert round(float(kc(1.0, None, 'unit', 0.3, None)), 2) == 1.91
+    for r in results:
+        assert r['digits'] >= 14, r
+        assert r['digits_all_outputs'] >= 12, r
+        for v in r['validation']:
+            if 'cross-check' in v['variant']:
+                assert v['digits_k_c'] >= 13, r
+    log('checkpoints OK')
+
+    doc = {
+        'source': ('tools/ref_cell.py (Python %s, mpmath %s, numpy %s): Chebyshev-Lobatto collocation in '
+                   's = ln(R/Rc), Newton on all nodal values of lp - 1 at mp.dps = %d (float64 Jacobian, '
+                   'mp residual); infinite sheet truncated at R_L = 1e10 with the Robin far-field condition '
+                   'd ep/ds = -(n+1) ep; stress by Gauss-Legendre split at a0; validated by varying N, R_L '
+                   'and the quadrature; see the script docstring'
+                   % (sys.version.split()[0], mpmath.__version__, np.__version__, DPS)),
+        'cases': results,
+    }
+    with open('tests/data/cell_reference.json', 'w') as f:
+        json.dump(doc, f, indent=1)
+        f.write('\n')
+    log('wrote tests/data/cell_reference.json  (total %.0fs)' % (time.time() - t_start))
+
+
+if __name__ == '__main__':
+    main()

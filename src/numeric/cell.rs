@@ -156,9 +156,40 @@ pub struct CellSolution {
     pub amplitude: Option<f64>,
     /// Field samples (empty unless requested).
     pub fields: CellFields,
+    track: Track,
+}
+
+/// Where the solution's trajectory starts, so that fields can be sampled after the solve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Track {
+    s0: f64,
+    y0: [f64; 2],
+    s_star: f64,
+    rtol: f64,
 }
 
 impl CellSolution {
+    /// The fields at the given radii `R/Rc` (each in `[1, r_max]`: below the far-field start /
+    /// 10 for the infinite sheet, up to `R_out` for the disc), in the given order. `law` and
+    /// `kernel` must be the ones the solution was computed with.
+    ///
+    /// # Errors
+    /// [`FiberError::OutOfRange`] for a radius outside the solved domain.
+    pub fn fields_at<L: FiberLaw>(
+        &self,
+        law: &L,
+        kernel: Kernel,
+        radii: &[f64],
+    ) -> Result<CellFields, FiberError> {
+        let ln_r: Vec<f64> = radii.iter().map(|r| r.ln()).collect();
+        Ok(fields_from(&sample_points(
+            law,
+            kernel,
+            &self.track,
+            &ln_r,
+        )?))
+    }
+
     /// `lr(Rc)`.
     pub fn lambda_r_c(&self) -> f64 {
         1.0 + self.boundary.er
@@ -598,11 +629,20 @@ fn solve_infinite<L: FiberLaw>(
         // -(n+1) - h eps, so eps = A (R/Rc)^-(n+1) exp(h eps/(n+1)) + O(eps^3): from the start,
         // A = eps0 exp(-(n+1) s*) exp(-h eps0/(n+1)).
         let amplitude = eps0 * (-s_star * (n + 1.0) - curve.h * eps0 / (n + 1.0)).exp();
-        let fields = if opts.points > 0 {
-            sample_fields(law, kernel, s_star, 0.0, y0, opts)?
-        } else {
-            CellFields::default()
+        let track = Track {
+            s0: 0.0,
+            y0,
+            s_star,
+            rtol: opts.rtol,
         };
+        if opts.points > 0 && opts.r_max.ln() + s_star > 0.0 {
+            return Err(FiberError::OutOfRange {
+                name: "r_max",
+                range: "below the far-field start radius / 10",
+                value: opts.r_max,
+            });
+        }
+        let fields = fields_from(&sample_points(law, kernel, &track, &grid(opts))?);
         sols[i] = Some(CellSolution {
             n: Some(n),
             traction: bnd.sigma_rr,
@@ -610,6 +650,7 @@ fn solve_infinite<L: FiberLaw>(
             boundary: bnd,
             amplitude: Some(amplitude),
             fields,
+            track,
         });
     }
     Ok(sols
@@ -664,19 +705,11 @@ fn locate_event<L: FiberLaw>(
     Ok((s_prev + h, y))
 }
 
-/// Field samples at `R/Rc = exp(s - s_star)`, log-spaced over `[1, r_max]`, by integrating from
-/// the start `(s0, y0)` to each sample in turn.
-fn sample_fields<L: FiberLaw>(
-    law: &L,
-    kernel: Kernel,
-    s_star: f64,
-    s0: f64,
-    y0: [f64; 2],
-    opts: &CellOptions,
-) -> Result<CellFields, FiberError> {
+/// The log-spaced sample radii `ln(R/Rc)` of the options: `points` values over `[0, ln r_max]`.
+fn grid(opts: &CellOptions) -> Vec<f64> {
     let m = opts.points;
     let ln_max = opts.r_max.ln();
-    let mut radii: Vec<f64> = (0..m)
+    (0..m)
         .map(|i| {
             if m == 1 {
                 0.0
@@ -684,27 +717,43 @@ fn sample_fields<L: FiberLaw>(
                 ln_max * i as f64 / (m - 1) as f64
             }
         })
-        .collect();
-    radii.reverse(); // outermost first: the integration runs inward
-    if s_star + radii[0] > s0 {
-        return Err(FiberError::OutOfRange {
-            name: "r_max",
-            range: "below the far-field start radius / 10",
-            value: opts.r_max,
-        });
-    }
-    let mut pts = Vec::with_capacity(m);
-    let (mut s, mut y) = (s0, y0);
-    for &lr in &radii {
-        let target = s_star + lr;
+        .collect()
+}
+
+/// The state at `ln(R/Rc) = ln_r[i]` for every `i`, in the given order, by integrating the
+/// trajectory from its start `(s0, y0)` inward to each radius in turn; `R/Rc = exp(s - s_star)`.
+fn sample_points<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    track: &Track,
+    ln_r: &[f64],
+) -> Result<Vec<CellPoint>, FiberError> {
+    let mut order: Vec<usize> = (0..ln_r.len()).collect();
+    order.sort_by(|&a, &b| ln_r[b].total_cmp(&ln_r[a])); // outermost first
+    let mut pts: Vec<Option<CellPoint>> = vec![None; ln_r.len()];
+    let (mut s, mut y) = (track.s0, track.y0);
+    for &i in &order {
+        let target = track.s_star + ln_r[i];
+        if target > track.s0 + 1e-12 * (1.0 + track.s0.abs())
+            || !ln_r[i].is_finite()
+            || ln_r[i] < 0.0
+        {
+            return Err(FiberError::OutOfRange {
+                name: "sample radius R/Rc",
+                range: "[1, the far-field start / 10] (or [1, R_out])",
+                value: ln_r[i].exp(),
+            });
+        }
         if target < s {
-            y = flow_to(law, kernel, s, target, y, opts.rtol)?;
+            y = flow_to(law, kernel, s, target, y, track.rtol)?;
             s = target;
         }
-        pts.push(point(law, kernel, lr.exp(), y[0], y[1])?);
+        pts[i] = Some(point(law, kernel, ln_r[i].exp(), y[0], y[1])?);
     }
-    pts.reverse();
-    Ok(fields_from(&pts))
+    Ok(pts
+        .into_iter()
+        .map(|p| p.expect("every radius sampled"))
+        .collect())
 }
 
 fn fields_from(pts: &[CellPoint]) -> CellFields {
@@ -860,16 +909,18 @@ fn solve_bounded<L: FiberLaw>(
     )?;
     let y = shoot(sigma)?;
     let bnd = point(law, kernel, 1.0, y[0], y[1])?;
-    let fields = if opts.points > 0 {
-        let o = CellOptions {
-            r_max: opts.r_max.min(r_out),
-            ..*opts
-        };
-        // Here s = ln(R/Rc) itself: the cell is at s = 0, the start at s_out.
-        sample_fields(law, kernel, 0.0, s_out, [0.0, sigma], &o)?
-    } else {
-        CellFields::default()
+    // Here s = ln(R/Rc) itself: the cell is at s = 0, the start at s_out.
+    let track = Track {
+        s0: s_out,
+        y0: [0.0, sigma],
+        s_star: 0.0,
+        rtol: opts.rtol,
     };
+    let o = CellOptions {
+        r_max: opts.r_max.min(r_out),
+        ..*opts
+    };
+    let fields = fields_from(&sample_points(law, kernel, &track, &grid(&o))?);
     Ok(CellSolution {
         n: None,
         traction: bnd.sigma_rr,
@@ -877,5 +928,6 @@ fn solve_bounded<L: FiberLaw>(
         boundary: bnd,
         amplitude: None,
         fields,
+        track,
     })
 }
