@@ -29,27 +29,61 @@ use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI};
 const SERIES_BELOW: f64 = 0.5;
 const SERIES_TERMS: usize = 16;
 
-fn factorial(n: usize) -> f64 {
-    (1..=n).map(|k| k as f64).product()
+/// Taylor coefficients of `A(a) = sum_j A_COEF[j] a^(2j+1)`:
+/// `A_COEF[j] = (-1)^(j+1) 16^j / (8 (2j)! (2j+1))` for `j >= 1` (`A_COEF[0] = 0`).
+const A_COEF: [f64; SERIES_TERMS] = moment_coefficients(true);
+/// Taylor coefficients of `B(a) = sum_j B_COEF[j] a^(2j+1)`:
+/// `B_COEF[j] = (-1)^j (16^j - 4^(j+1)) / (8 (2j)! (2j+1))` for `j >= 2` (`B_COEF[0..2] = 0`).
+const B_COEF: [f64; SERIES_TERMS] = moment_coefficients(false);
+
+const fn moment_coefficients(is_a: bool) -> [f64; SERIES_TERMS] {
+    let mut c = [0.0; SERIES_TERMS];
+    let mut j = 1;
+    while j < SERIES_TERMS {
+        let mut fact = 1.0; // (2j)!
+        let mut k = 2;
+        while k <= 2 * j {
+            fact *= k as f64;
+            k += 1;
+        }
+        let mut p16 = 1.0;
+        let mut p4 = 4.0;
+        let mut k = 0;
+        while k < j {
+            p16 *= 16.0;
+            p4 *= 4.0;
+            k += 1;
+        }
+        let den = 8.0 * fact * (2 * j + 1) as f64;
+        let odd = j % 2 == 1;
+        c[j] = if is_a {
+            if odd { p16 / den } else { -p16 / den }
+        } else if j < 2 {
+            0.0
+        } else if odd {
+            -(p16 - p4) / den
+        } else {
+            (p16 - p4) / den
+        };
+        j += 1;
+    }
+    c
 }
 
-/// Sum `sum_j coef(j) a^(2j+1)` for `j` in `j0..SERIES_TERMS`, by Horner in `a^2`.
-fn odd_series<D: Number>(a: D, j0: usize, coef: impl Fn(usize) -> f64) -> D {
+/// Sum `sum_j coef[j] a^(2j+1)` by Horner in `a^2`.
+fn odd_series<D: Number>(a: D, coef: &[f64; SERIES_TERMS]) -> D {
     let a2 = a * a;
     let mut acc = D::zero();
-    for j in (j0..SERIES_TERMS).rev() {
-        acc = acc * a2 + coef(j);
+    for &c in coef.iter().rev() {
+        acc = acc * a2 + c;
     }
-    acc * a * a2.powi(j0 as i32)
+    acc * a
 }
 
 /// `A(a) = int_0^a cos^2 t sin^2 t dt = a/8 - sin(4a)/32` (eq:A).
 pub fn moment_a<D: Number>(a: D) -> D {
     if a.re().abs() < SERIES_BELOW {
-        odd_series(a, 1, |j| {
-            let sign = if j % 2 == 1 { 1.0 } else { -1.0 };
-            sign * 16f64.powi(j as i32) / (8.0 * factorial(2 * j) * (2 * j + 1) as f64)
-        })
+        odd_series(a, &A_COEF)
     } else {
         a * 0.125 - (a * 4.0).sin() / 32.0
     }
@@ -58,11 +92,7 @@ pub fn moment_a<D: Number>(a: D) -> D {
 /// `B(a) = int_0^a sin^4 t dt = 3a/8 - sin(2a)/4 + sin(4a)/32` (eq:B).
 pub fn moment_b<D: Number>(a: D) -> D {
     if a.re().abs() < SERIES_BELOW {
-        odd_series(a, 2, |j| {
-            let sign = if j % 2 == 0 { 1.0 } else { -1.0 };
-            sign * (16f64.powi(j as i32) - 4f64.powi(j as i32 + 1))
-                / (8.0 * factorial(2 * j) * (2 * j + 1) as f64)
-        })
+        odd_series(a, &B_COEF)
     } else {
         a * 0.375 - (a * 2.0).sin() * 0.25 + (a * 4.0).sin() / 32.0
     }
