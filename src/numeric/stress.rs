@@ -394,7 +394,11 @@ fn for_each_node<D: Number>(len: D, map: Map, mut f: impl FnMut(D, D, D)) {
             }
         }
         Map::Sinh(c) => {
-            let tau0 = (len / c).asinh();
+            // The layer sits at theta = i c, i.e. t = tan(theta/2) = i tanh(c/2): map
+            // t = c_t sinh(tau) with c_t = tanh(c/2), still free of trigonometric functions.
+            let ct = (0.5 * c).tanh();
+            let t_end = (len * 0.5).tan();
+            let tau0 = (t_end / ct).asinh();
             let n = match tau0.re() {
                 t if t <= 3.0 => 24,
                 t if t <= 6.0 => 32,
@@ -408,8 +412,12 @@ fn for_each_node<D: Number>(len: D, map: Map, mut f: impl FnMut(D, D, D)) {
                 let ep = em + 1.0;
                 let sinh = em * (em + 2.0) / ep * 0.5;
                 let cosh = (ep + ep.recip()) * 0.5;
-                let (sn, cs) = (sinh * c).sin_cos();
-                f(cs * cs, sn * sn, cosh * c * half * w);
+                let t = sinh * ct;
+                let t2 = t * t;
+                let inv = (t2 + 1.0).recip();
+                let cs = (-t2 + 1.0) * inv;
+                let sn = t * inv * 2.0;
+                f(cs * cs, sn * sn, inv * cosh * ct * half * (2.0 * w));
             }
         }
     }
