@@ -84,6 +84,34 @@ proptest! {
     }
 
     #[test]
+    fn lateral_derivative_matches_differences_in_every_branch(
+        eta in 0.02f64..1.0,
+        es in 0.2f64..2.0,
+        x1 in 0.05f64..0.999,
+        ln_l2 in -40.0f64..-0.01,
+    ) {
+        // d I_22 / d ln l2 by Dual64 (the uniaxial Newton derivative) in all three buckled-side
+        // branches: quadrature (l2/l1 >= 1/2), Carlson closed form, logarithmic limit (< 1e-9).
+        let law = PaperLaw::new(eta, es).unwrap();
+        let e1 = es * x1;
+        let r = fibernet::numeric::stress::reduced_integrals(
+            &law,
+            Kernel::Virial,
+            &Deformation::from_strain_and_log_stretch(Dual64::from(e1), Dual64::new(ln_l2, 1.0)),
+        )
+        .unwrap();
+        let f = |x: f64| {
+            fibernet::numeric::stress::reduced_integrals(&law, Kernel::Virial, &Deformation::from_strain_and_log_stretch(e1, x))
+                .unwrap()
+                .i22
+        };
+        let h = 1e-5;
+        let fd = (f(ln_l2 + h) - f(ln_l2 - h)) / (2.0 * h);
+        prop_assert!(r.i22.eps.is_finite());
+        prop_assert!((r.i22.eps - fd).abs() <= 1e-6 * fd.abs().max(1e-3), "{} vs {fd}", r.i22.eps);
+    }
+
+    #[test]
     fn small_strain_derivatives_in_eta(eta in 0.01f64..0.99) {
         // d nu_c/d eta, d E0/d eta by implicit differentiation vs central differences.
         let h = 1e-6;

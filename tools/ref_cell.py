@@ -1,5 +1,95 @@
 #!/usr/bin/env python3
-"""DOCSTRING_PLACEHOLDER"""
+"""Independent high-precision reference for the contracting-cell boundary-value problem (SPEC.md 5, 6).
+
+Python 3 + mpmath (+ numpy for the float64 Newton Jacobian only).  Run from the repository root:
+
+    nice -n 10 python3 tools/ref_cell.py
+
+It writes tests/data/cell_reference.json.  Deterministic (no randomness, no timing in the file).
+Runtime: about 5 minutes on one core (4m40s CPU; 5m wall on a shared 2-core machine).
+
+Model
+-----
+Fiber law: buckled e < 0: T = eta e; taut 0 <= e < eps*: T = e/(1 - e/eps*)^2 (eps* = inf: T = e).
+F = diag(lr, lp), angles a from the radial direction, m = (lr cos a, lp sin a),
+|m|^2 - 1 = er(2+er) cos^2 a + ep(2+ep) sin^2 a (er = lr - 1, ep = lp - 1), e = (|m|^2-1)/(|m|+1).
+    Sigma_rr = (2/pi)(lr/lp) int_0^{pi/2} T(e) cos^2 a/|m|^p da,
+    Sigma_pp = (2/pi)(lp/lr) int_0^{pi/2} T(e) sin^2 a/|m|^p da,
+p = 1 "virial" (default, SPEC 3), p = 2 "unit".  Equilibrium (eq:cell_ode) in s = ln(R/Rc):
+    (1/lr) dSigma_rr/ds + (Sigma_rr - Sigma_pp)/lp = 0,   ep = u/R,  er = ep + d ep/ds.
+BCs: ep(0) = -uc.  Infinite sheet: Robin condition d ep/ds = -(n+1) ep at s = L = ln R_L, with
+n from tan^2 a0 = n, n^2 = C_pppp(a0)/C_rrrr(a0) (closed-form fourth moments, mpmath findroot;
+n(0.05) = 0.28259754796652728130, n(1) = 1).  Bounded disc: ep(ln R_out) = 0, R_out = 55.
+Inputs (eta, eps*, uc) are IEEE doubles taken exactly (mpf(float)), i.e. what the Rust code sees;
+hence u(Rc) = -0.29999999999999998890 for uc = 0.3.
+
+Method (different from the Rust code's inward Runge-Kutta shooting)
+--------------------------------------------------------------------
+* Global Chebyshev-Gauss-Lobatto collocation: unknowns ep at the N+1 nodes; er from the spectral
+  derivative; Sigma_rr, Sigma_pp evaluated at every node; dSigma_rr/ds is the spectral derivative
+  of the nodal Sigma_rr values.  Equations: the ODE at the N-1 interior nodes + the two BCs.
+* Newton on all nodal unknowns at once: residual in mpmath at mp.dps = 30; the correction is
+  solved with a float64 Jacobian assembled by the chain rule from ANALYTIC partials dSigma/d(er, ep)
+  (differentiation under the integral; no boundary term at a0 since T(0) = 0).  This is Newton
+  with iterative refinement: it converges to the dps-30 root (stop when max|dE| < 1e-26, full
+  step; typically 5-8 iterations).  Start: ep = -uc exp(-(n+1)s) (infinite) or the annulus-like
+  power law -uc (e^{-(n+1)s} - e^{-(n+1)S})/(1 - e^{-(n+1)S}) (disc); when n uc > eps*/2 (the
+  guess would sit at the lock, e.g. eta = 1, eps* = 0.3, n = 1) continuation in uc (uc/2, uc).
+* Infinite sheet: s in [0, L] mapped linearly, N = 192, R_L = 1e10 (L = 23.03).
+* Bounded disc: the solution is NOT analytic at the wall.  With ep -> 0- and er > 0 the buckled
+  wedge closes (a0 -> pi/2, width ~ sqrt(-ep)), so Sigma(er, ep) = analytic + (-ep)^{3/2} x analytic
+  (for eta != 1), and u has a (R_out - R)^{5/2} term (in s: half-integer powers of S - s).  Plain
+  Chebyshev in s then converges only algebraically (~N^-6: at N = 192, k_c to 16 digits but the
+  stresses near the wall to 10 digits).  Primary method: the wall map s = S (xi + xi^2 - xi^3),
+  xi = (1 - x)/2, S - s = S (1 - xi)^2 (1 + xi), which makes the solution polynomial-like in xi;
+  d/ds = (1/s'(xi)) d/dxi at interior nodes and d^2/dxi^2 / s''(1) (l'Hopital) at the wall node.
+  Spectral convergence is restored (N = 64 already agrees with N = 128 to 22+ digits).  N = 128.
+* Local stress: Gauss-Legendre (mpmath nodes) with 48 nodes on each side of the kink a0
+  (validated with 96); far-field strains ~1e-16 are handled by the accurate |m|^2 - 1 above.
+* Output fields at R/Rc in {1, 2, 5, 10, 30, 100} (disc: {1, 2, 5, 10, 30, 55}): ep and d ep/ds
+  are interpolated spectrally (barycentric, in the collocation coordinate), then u = ep R,
+  lambda_r = 1 + er, k = lr/lp and the exact local Sigma_rr, Sigma_pp at the interpolated strains.
+  Strings carry 22 significant digits; "digits" says how many are meaningful.
+
+Far-field truncation error (infinite sheet)
+-------------------------------------------
+The Robin condition is exact for the small-strain (degree-1 homogeneous) far field; its error at
+R_L is the nonlinear correction delta ~ ep(R_L)^2 ~ R_L^-2(n+1).  The linearised far field has the
+modes ep ~ R^-(n+1) and R^(n-1) (u ~ R^(+-n)); delta excites the second with amplitude
+delta R_L^(1-n), so the error in k_c scales like R_L^-(3n+1).  Measured for eta = 0.05
+(n = 0.2826, 3n+1 = 1.848): k_c(R_L) - k_c(inf) = 1.16e-9 (1e4), 1.64e-11 (1e5), 2.3e-13 (1e6),
+4.7e-17 (1e8), i.e. exactly a factor 10^1.848 = 70.4 per decade.  At R_L = 1e10 the error is
+~1e-20 for eta = 0.05 and smaller for larger eta.
+Note: the public 11-digit checkpoint k_c = 1.51869942209 (eta 0.05, eps* 0.3, uc 0.3) is what one
+gets with the far field truncated at R_L = 1e5 (1.5186994220909, reproduced here and asserted);
+the converged infinite-sheet value is 1.518699422074452, 1.64e-11 lower (1.1e-11 relative).
+
+Validation (every case, re-solved from the interpolated primary solution)
+--------------------------------------------------------------------------
+Infinite: N = 160 (same L); R_L = 1e8 with N = 160; R_L = 1e12 with N = 232; 96 quadrature
+nodes per side.  Disc: N = 96, N = 160, 96 quadrature nodes; plus a cross-check (not counted)
+with plain Chebyshev in s, N = 192 (no wall map).  "digits" = -log10 of the largest relative
+change of k_c over the counted variants, "digits_all_outputs" the same over k_c, lambda_r_c,
+traction and all fields (capped at 25).  This is conservative: it includes variants coarser
+than the primary (R_L = 1e8 limits the eta = 0.05 cases to 16.5 digits, its own truncation
+error being 4.7e-17).  Achieved (k_c digits / all outputs):
+    virial (0.05, 0.3, 0.3) 16.5/14.1   (1, 0.3, 0.3) 25/19.5   (1, inf, 0.3) 23.6/19.9
+           (0.05, 0.3, 0.1) 17.3/14.6   (0.2, 1, 0.5) 17.2/14.4 (0.5, inf, 0.05) 25/24.7
+    unit   (0.05, 0.3, 0.3) 16.6/14.2   (1, 0.3, 0.3) 25/20.2   (1, inf, 0.3) 21.3/17.6
+    disc 55 virial (0.05, 0.3, 0.3) 25/25 (no-map cross-check 15.7 for k_c)
+                   (1, inf, 0.3) 25/23.7  (no-map cross-check 25)
+Self-checks (asserted): virial stress = energy derivative, Sigma_rr = (dW/dlr)/lp and
+Sigma_pp = (dW/dlp)/lr, and the analytic partials against central differences (both kernels),
+worst 7.5e-21 relative; the local stress also matches tests/data/stress_reference.json
+(tools/ref_stress.py, independent quadrature) to ~1e-25 (checked during development).
+Asserted checkpoints: n(0.05) = 0.2826; k_c = 1.5187, 1.6419, 1.8205 (virial, SPEC 8);
+lambda_r_c = 1.2743 (virial, material linear); the 11-digit value above; unit kernel:
+lambda_r_c = 1.07 (eta 0.05) and 1.33 (material linear), k_c = 1.52, 1.66, 1.91.  (The paper's
+k(Rc) = 1.53 and 1.90 are lambda_r rounded to 1.07/1.33 divided by 0.7; the unrounded unit-kernel
+values are 1.5240 and 1.9057.)
+
+Cases: all those of the brief; none dropped.
+"""
 
 import json
 import math

@@ -39,6 +39,13 @@ pub fn gauss_legendre(n: usize) -> &'static [(f64, f64)] {
     })
 }
 
+/// `sqrt(x)`, except that an argument that is exactly zero stays zero with its (zero) derivative
+/// parts: `R_F(0, y, z)` and `R_D(0, y, z)` are called with a constant zero, whose plain `sqrt`
+/// on a dual number would give `0 * inf = NaN` in the derivative.
+fn sqrt0<D: Number>(x: D) -> D {
+    if x.re() == 0.0 { x } else { x.sqrt() }
+}
+
 /// Relative spread at which the duplication stops; the truncation error of the fifth-order series
 /// is then of order `TOL^6`, below `1e-17`.
 const CARLSON_TOL: f64 = 1.5e-3;
@@ -64,7 +71,7 @@ pub fn carlson_rf<D: Number>(x: D, y: D, z: D) -> D {
         if dx.abs().max(dy.abs()).max(dz.abs()) < CARLSON_TOL {
             break;
         }
-        let (sx, sy, sz) = (x.sqrt(), y.sqrt(), z.sqrt());
+        let (sx, sy, sz) = (sqrt0(x), sqrt0(y), sqrt0(z));
         let lambda = sx * sy + sy * sz + sz * sx;
         x = (x + lambda) * 0.25;
         y = (y + lambda) * 0.25;
@@ -103,7 +110,7 @@ pub fn carlson_rd<D: Number>(x: D, y: D, z: D) -> D {
         if dx.abs().max(dy.abs()).max(dz.abs()) < CARLSON_TOL {
             break;
         }
-        let (sx, sy, sz) = (x.sqrt(), y.sqrt(), z.sqrt());
+        let (sx, sy, sz) = (sqrt0(x), sqrt0(y), sqrt0(z));
         let lambda = sx * sy + sy * sz + sz * sx;
         sum += ((z + lambda) * sz).recip() * fac;
         fac *= 0.25;
@@ -189,6 +196,24 @@ mod tests {
             (4.0 / t.sqrt()).ln(),
             max_relative = 1e-15
         );
+    }
+
+    #[test]
+    fn derivatives_stay_finite_with_a_zero_argument() {
+        // A constant zero argument (the complete integrals) must not poison the derivative.
+        let (_, d) = first_derivative(
+            |y: Dual64| carlson_rd(Dual64::from(0.0), y, Dual64::from(2.0)),
+            1e-6,
+        );
+        assert!(d.is_finite());
+        let h = 1e-12;
+        let fd = (carlson_rd(0.0, 1e-6 + h, 2.0) - carlson_rd(0.0, 1e-6 - h, 2.0)) / (2.0 * h);
+        assert_relative_eq!(d, fd, max_relative = 1e-5);
+        let (_, d) = first_derivative(
+            |y: Dual64| carlson_rf(Dual64::from(0.0), y, Dual64::from(2.0)),
+            0.3,
+        );
+        assert!(d.is_finite());
     }
 
     #[test]
