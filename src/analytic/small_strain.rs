@@ -190,6 +190,34 @@ pub fn nu_c<D: Number>(eta: D) -> Result<D, FiberError> {
     Ok((c / s).powi(2))
 }
 
+/// The buckling ratio at which the small-strain Poisson ratio equals `nu` (the inverse of
+/// [`nu_c`]), in closed form: at `a0 = acot(sqrt nu)` eq:nu0_transcendental is linear in `eta`,
+/// `eta = (A - nu B) / ((A - nu B) - (pi/16)(1 - 3 nu))`. For `nu = 1` it is
+/// `(4 - pi)/(4 + pi) = 0.1201983...`, where the network starts to densify (eq:rho_small).
+///
+/// ```
+/// let e = fibernet::analytic::small_strain::eta_for_nu_c(1.0).unwrap();
+/// approx::assert_relative_eq!(e, (4.0 - std::f64::consts::PI) / (4.0 + std::f64::consts::PI), max_relative = 1e-15);
+/// approx::assert_relative_eq!(fibernet::analytic::small_strain::nu_c(e).unwrap(), 1.0, max_relative = 1e-14);
+/// ```
+///
+/// # Errors
+/// [`FiberError::OutOfRange`] unless `nu > 1/3` (the range of `nu_c` over `eta` in `(0, 1)`;
+/// `nu = 1/3` gives `eta = 1`).
+pub fn eta_for_nu_c(nu: f64) -> Result<f64, FiberError> {
+    if nu.is_nan() || nu < 1.0 / 3.0 || nu.is_infinite() {
+        return Err(FiberError::OutOfRange {
+            name: "nu_c",
+            range: "[1/3, inf)",
+            value: nu,
+        });
+    }
+    let a0 = (1.0 / nu.sqrt()).atan();
+    let d = moment_a(a0) - nu * moment_b(a0);
+    let eta = d / (d - PI / 16.0 * (1.0 - 3.0 * nu));
+    Ok(if nu == 1.0 / 3.0 { 1.0 } else { eta })
+}
+
 /// Small-strain modulus `E0_zz(eta) = lim E_zz` in closed form (module docs); `1/3` at `eta = 1`.
 ///
 /// ```
