@@ -12,6 +12,7 @@
 //!   equilibrium.
 //! * [`asymptotic`]: limits the numeric solvers start from.
 //! * [`figures`]: the SVG panels of the paper's sections 3 and 4 (`fibernet figures`).
+//! * [`derive`](mod@derive): derivations with numbers and cross-checks (`fibernet derive`).
 //!
 //! Every function of the model is generic over [`Number`] (num-dual's dual numbers and `f64`), so
 //! the same code gives values and exact derivatives.
@@ -26,6 +27,7 @@
 
 pub mod analytic;
 pub mod asymptotic;
+pub mod derive;
 pub mod error;
 pub mod figures;
 pub mod law;

@@ -234,3 +234,134 @@ fn bad_input_is_one_line_exit_2_and_silent_stdout() {
         );
     }
 }
+
+#[test]
+fn cell_keys_and_fields() {
+    // Issue 4: k_c = 1.51869942209 (11 digits), n = 0.282597547967.
+    let v = json(&[
+        "cell",
+        "--eta",
+        "0.05",
+        "--eps-star",
+        "0.3",
+        "--contraction",
+        "0.3",
+        "--json",
+        "--points",
+        "9",
+    ]);
+    assert!((v["k_c"].as_f64().unwrap() / 1.51869942209 - 1.0).abs() < 1e-10);
+    assert!((v["n"].as_f64().unwrap() / 0.282597547967 - 1.0).abs() < 5e-12);
+    for key in [
+        "lambda_r_c",
+        "lambda_phi_c",
+        "s_c",
+        "rho_c",
+        "fb_c",
+        "traction",
+        "contraction",
+    ] {
+        assert!(v[key].is_number(), "{key}");
+    }
+    let f = &v["fields"];
+    for key in [
+        "r",
+        "u",
+        "lambda_r",
+        "lambda_phi",
+        "k",
+        "s",
+        "rho",
+        "fb",
+        "alpha0",
+        "sigma_rr",
+        "sigma_pp",
+        "c_rr",
+        "c_pp",
+        "local_exponent",
+    ] {
+        assert_eq!(f[key].as_array().map(|a| a.len()), Some(9), "{key}");
+    }
+    let v = json(&[
+        "cell",
+        "--eta",
+        "0.05",
+        "--eps-star",
+        "0.3",
+        "--contraction",
+        "0.3",
+        "--outer",
+        "55",
+        "--json",
+        "--points",
+        "3",
+    ]);
+    assert!(v["n"].is_null());
+}
+
+#[test]
+fn cell_bad_input() {
+    for args in [
+        &["cell", "--eta", "0.05", "--contraction", "0"][..],
+        &["cell", "--eta", "0.05", "--contraction", "1"],
+        &["cell", "--eta", "0.05", "--contraction", "nan"],
+        &[
+            "cell",
+            "--eta",
+            "0.05",
+            "--contraction",
+            "0.3",
+            "--outer",
+            "1",
+        ],
+        &["cell", "--eta", "0.05", "--traction", "-1"],
+        &[
+            "cell",
+            "--eta",
+            "0.05",
+            "--contraction",
+            "0.3",
+            "--r-max",
+            "1e9",
+        ],
+    ] {
+        let (code, out, err) = run(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty());
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn series_json() {
+    let v = json(&[
+        "series",
+        "--eta",
+        "0.05",
+        "--eps-star",
+        "0.3",
+        "--order",
+        "6",
+        "--json",
+    ]);
+    for key in ["nu", "lambda_x", "rho", "e_zz"] {
+        assert_eq!(v[key].as_array().unwrap().len(), 7, "{key}");
+    }
+    // tests/data/limits_reference.json (tools/ref_limits.py): nu_1 = 2.63898236037417...
+    assert!((v["nu"][1].as_f64().unwrap() / 2.638_982_360_374_173_1 - 1.0).abs() < 1e-12);
+    let (code, _, _) = run(&["series", "--eta", "0.05", "--order", "0"]);
+    assert_eq!(code, 2);
+}
+
+#[test]
+fn derive_topics() {
+    let (code, out, _) = run(&["derive", "--list"]);
+    assert_eq!(code, 0);
+    assert!(out.lines().count() >= 11);
+    let (code, out, _) = run(&["derive", "far-field", "--eta", "0.05", "--eps-star", "0.3"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("Cross-check"));
+    let (code, out, err) = run(&["derive", "no-such-topic"]);
+    assert_eq!(code, 2);
+    assert!(out.is_empty() && err.contains("TOPIC"));
+}

@@ -15,7 +15,7 @@
 //! `(1-eta)[A - nu B] + (eta pi/16)(1 - 3 nu) = 0`. The small-strain modulus is then
 //! `E0_zz = C_1111 - nu C_1122`
 //! `     = (2/pi)[(1-eta)(C(a0) - nu A(a0)) + (pi eta/16)(3 - nu)]` (derived in
-//! `docs/derivations/e0_zz.md`); at `eta = 1` it is `1/3` (eq:E0lin).
+//! `docs/derivations/e0-zz--paper.md`); at `eta = 1` it is `1/3` (eq:E0lin).
 //!
 //! `A`, `B` lose digits to cancellation in their printed closed forms for small `a`; below
 //! `a = 1/2` they are summed from their Taylor series.
@@ -205,7 +205,9 @@ pub fn nu_c<D: Number>(eta: D) -> Result<D, FiberError> {
 /// [`FiberError::OutOfRange`] unless `nu > 1/3` (the range of `nu_c` over `eta` in `(0, 1)`;
 /// `nu = 1/3` gives `eta = 1`).
 pub fn eta_for_nu_c(nu: f64) -> Result<f64, FiberError> {
-    if nu.is_nan() || nu < 1.0 / 3.0 || nu.is_infinite() {
+    // nu_c(1) evaluates to 1/3 within a few ulps (on either side): accept that as eta = 1.
+    let third = 1.0 / 3.0;
+    if nu.is_nan() || nu < third * (1.0 - 1e-12) || nu.is_infinite() {
         return Err(FiberError::OutOfRange {
             name: "nu_c",
             range: "[1/3, inf)",
@@ -215,7 +217,11 @@ pub fn eta_for_nu_c(nu: f64) -> Result<f64, FiberError> {
     let a0 = (1.0 / nu.sqrt()).atan();
     let d = moment_a(a0) - nu * moment_b(a0);
     let eta = d / (d - PI / 16.0 * (1.0 - 3.0 * nu));
-    Ok(if nu == 1.0 / 3.0 { 1.0 } else { eta })
+    Ok(if nu <= third * (1.0 + 1e-12) {
+        1.0
+    } else {
+        eta.min(1.0)
+    })
 }
 
 /// Small-strain modulus `E0_zz(eta) = lim E_zz` in closed form (module docs); `1/3` at `eta = 1`.

@@ -1,4 +1,4 @@
-//! Laws in the buckling ratio `eta` (SPEC §7), derived in `docs/derivations/eta_laws.md`.
+//! Laws in the buckling ratio `eta` (SPEC §7), derived in `docs/derivations/eta-laws--paper.md`.
 //!
 //! `eta -> 0` (the crossover angle `a` is small; expand eq:A, eq:B, eq:nu0_transcendental and the
 //! far-field condition in `a`):

@@ -1,5 +1,5 @@
 //! Uniaxial stretch near the lock `lz -> 1 + eps*` (SPEC §4 and §7; derivation in
-//! `docs/derivations/near_lock.md`).
+//! `docs/derivations/near-lock--paper.md`).
 //!
 //! With `delta = 1 + eps* - lz -> 0` the lateral stretch collapses faster than any power. Balance
 //! of the reduced lateral integral `I_22 = 0`:

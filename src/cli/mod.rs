@@ -30,6 +30,16 @@ enum Command {
     Uniaxial(UniaxialArgs),
     /// A contracting cell in an infinite sheet or a bounded disc.
     Cell(CellArgs),
+    /// A documented derivation (Markdown with LaTeX) evaluated at the law, with a cross-check.
+    Derive {
+        /// The topic (see --list).
+        topic: Option<String>,
+        /// List the topics.
+        #[arg(long)]
+        list: bool,
+        #[command(flatten)]
+        law: LawArgs,
+    },
     /// Taylor coefficients about lz = 1 of nu, lambda_x, rho and e_zz in e = lz - 1.
     Series {
         #[command(flatten)]
@@ -72,9 +82,9 @@ struct CellArgs {
     /// Number of field samples, log-spaced in R/Rc over [1, r-max].
     #[arg(long, default_value_t = 50, value_parser = clap::value_parser!(u32).range(0..=100_000))]
     points: u32,
-    /// Farthest field sample R/Rc, >= 1.
-    #[arg(long = "r-max", default_value = "100", value_parser = parse_r_max, allow_negative_numbers = true)]
-    r_max: f64,
+    /// Farthest field sample R/Rc, >= 1 (default 100, or R_out with --outer).
+    #[arg(long = "r-max", value_parser = parse_r_max, allow_negative_numbers = true)]
+    r_max: Option<f64>,
     /// Infinite sheet: radius R/Rc of the far-field start.
     #[arg(long = "far-start", default_value = "1e5", value_parser = parse_far_start, allow_negative_numbers = true)]
     far_start: f64,
@@ -316,6 +326,34 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
         }
         Command::Uniaxial(args) => uniaxial(args, out),
         Command::Cell(args) => cell(args, out),
+        Command::Derive { topic, list, law } => {
+            let names: Vec<&str> = fibernet::derive::topics().iter().map(|t| t.name).collect();
+            if list {
+                for t in fibernet::derive::topics() {
+                    out.push_str(&format!("{:<14} {}\n", t.name, t.title));
+                }
+                return Ok(());
+            }
+            let topic = topic.ok_or_else(|| {
+                UserError(format!(
+                    "TOPIC is required (one of {}; or --list)",
+                    names.join(", ")
+                ))
+            })?;
+            if !names.contains(&topic.as_str()) {
+                return Err(UserError(format!(
+                    "TOPIC must be one of {}, got {topic}",
+                    names.join(", ")
+                )));
+            }
+            // The derivations are evaluated at a law; the paper's eta = 0.05, eps* = 0.3 when none is given.
+            let l = match (law.law, law.eta) {
+                (LawName::Paper, None) if law.eps_star.is_infinite() => PaperLaw::new(0.05, 0.3)?,
+                _ => law.law()?,
+            };
+            out.push_str(&fibernet::derive::derive(&topic, &l, law.kernel())?);
+            Ok(())
+        }
         Command::Series { law, order, json } => {
             let l = law.law()?;
             let s = fibernet::asymptotic::series::small_stretch_series(
@@ -350,23 +388,25 @@ fn cell(args: CellArgs, out: &mut String) -> Result<(), UserError> {
         Some(r) => Outer::Fixed(r),
         None => Outer::Infinite,
     };
-    if let (Some(r), true) = (args.outer, args.r_max > args.outer.unwrap_or(f64::INFINITY)) {
+    // Default: 100, or the whole disc with --outer.
+    let r_max = args.r_max.unwrap_or(args.outer.unwrap_or(100.0));
+    if let Some(r) = args.outer
+        && r_max > r
+    {
         return Err(UserError(format!(
-            "--r-max must be in [1, --outer = {r}], got {}",
-            args.r_max
+            "--r-max must be in [1, --outer = {r}], got {r_max}"
         )));
     }
-    if outer == Outer::Infinite && args.r_max * 10.0 > args.far_start {
+    if outer == Outer::Infinite && r_max * 10.0 > args.far_start {
         return Err(UserError(format!(
-            "--r-max must be below --far-start/10 = {}, got {}",
-            args.far_start / 10.0,
-            args.r_max
+            "--r-max must be below --far-start/10 = {}, got {r_max}",
+            args.far_start / 10.0
         )));
     }
     let opts = CellOptions {
         far_start: args.far_start,
         points: args.points as usize,
-        r_max: args.r_max,
+        r_max,
         ..CellOptions::default()
     };
     if let Some(m) = args.curve {
