@@ -155,68 +155,55 @@ fn parse_f64(s: &str) -> Result<f64, String> {
         .map_err(|_| format!("'{s}' is not a number"))
 }
 
-fn parse_eta(s: &str) -> Result<f64, String> {
+/// A number accepted by `ok` (every comparison with NaN is false, so NaN is rejected), or the
+/// message naming the valid range.
+fn parse_checked(s: &str, ok: impl Fn(f64) -> bool, range: &str) -> Result<f64, String> {
     let v = parse_f64(s)?;
-    if v.is_nan() || v <= 0.0 || v > 1.0 {
-        return Err("must be a number in (0, 1]".into());
+    if ok(v) {
+        Ok(v)
+    } else {
+        Err(format!("must be {range}"))
     }
-    Ok(v)
+}
+
+fn parse_eta(s: &str) -> Result<f64, String> {
+    parse_checked(s, |v| v > 0.0 && v <= 1.0, "a number in (0, 1]")
 }
 
 fn parse_eps_star(s: &str) -> Result<f64, String> {
-    let v = parse_f64(s)?;
-    if v.is_nan() || v <= 0.0 {
-        return Err("must be a number > 0, or inf".into());
-    }
-    Ok(v)
+    parse_checked(s, |v| v > 0.0, "a number > 0, or inf")
 }
 
 fn parse_stretch(s: &str) -> Result<f64, String> {
-    let v = parse_f64(s)?;
-    if !v.is_finite() || v <= 1.0 {
-        return Err("must be a finite number in (1, 1 + eps*)".into());
-    }
-    Ok(v)
+    parse_checked(
+        s,
+        |v| v > 1.0 && v.is_finite(),
+        "a finite number in (1, 1 + eps*)",
+    )
 }
 
 fn parse_unit_open(s: &str) -> Result<f64, String> {
-    let v = parse_f64(s)?;
-    if v.is_nan() || v <= 0.0 || v >= 1.0 {
-        return Err("must be a number in (0, 1)".into());
-    }
-    Ok(v)
+    parse_checked(s, |v| v > 0.0 && v < 1.0, "a number in (0, 1)")
 }
 
 fn parse_outer(s: &str) -> Result<f64, String> {
-    let v = parse_f64(s)?;
-    if !v.is_finite() || v <= 1.0 {
-        return Err("must be a finite number > 1 (R_out/Rc)".into());
-    }
-    Ok(v)
+    parse_checked(
+        s,
+        |v| v > 1.0 && v.is_finite(),
+        "a finite number > 1 (R_out/Rc)",
+    )
 }
 
 fn parse_r_max(s: &str) -> Result<f64, String> {
-    let v = parse_f64(s)?;
-    if !v.is_finite() || v < 1.0 {
-        return Err("must be a finite number >= 1".into());
-    }
-    Ok(v)
+    parse_checked(s, |v| v >= 1.0 && v.is_finite(), "a finite number >= 1")
 }
 
 fn parse_far_start(s: &str) -> Result<f64, String> {
-    let v = parse_f64(s)?;
-    if !v.is_finite() || v <= 10.0 {
-        return Err("must be a finite number > 10".into());
-    }
-    Ok(v)
+    parse_checked(s, |v| v > 10.0 && v.is_finite(), "a finite number > 10")
 }
 
 fn parse_positive(s: &str) -> Result<f64, String> {
-    let v = parse_f64(s)?;
-    if !v.is_finite() || v <= 0.0 {
-        return Err("must be a finite number > 0".into());
-    }
-    Ok(v)
+    parse_checked(s, |v| v > 0.0 && v.is_finite(), "a finite number > 0")
 }
 
 /// A one-line error for the user.
