@@ -46,6 +46,13 @@ fn sqrt0<D: Number>(x: D) -> D {
     if x.re() == 0.0 { x } else { x.sqrt() }
 }
 
+/// Whether the arguments have drawn together around their mean `a` to within [`CARLSON_TOL`]
+/// (judged on the real parts).
+fn converged<D: Number>(a: D, args: [D; 3]) -> bool {
+    let a = a.re();
+    args.iter().all(|v| ((a - v.re()) / a).abs() < CARLSON_TOL)
+}
+
 /// Relative spread at which the duplication stops; the truncation error of the fifth-order series
 /// is then of order `TOL^6`, below `1e-17`.
 const CARLSON_TOL: f64 = 1.5e-3;
@@ -65,10 +72,7 @@ pub fn carlson_rf<D: Number>(x: D, y: D, z: D) -> D {
     let (mut x, mut y, mut z) = (x, y, z);
     let mut a = (x + y + z) / 3.0;
     for _ in 0..CARLSON_MAX_STEPS {
-        let dx = (a.re() - x.re()) / a.re();
-        let dy = (a.re() - y.re()) / a.re();
-        let dz = (a.re() - z.re()) / a.re();
-        if dx.abs().max(dy.abs()).max(dz.abs()) < CARLSON_TOL {
+        if converged(a, [x, y, z]) {
             break;
         }
         let (sx, sy, sz) = (sqrt0(x), sqrt0(y), sqrt0(z));
@@ -104,10 +108,7 @@ pub fn carlson_rd<D: Number>(x: D, y: D, z: D) -> D {
     let mut sum = D::zero();
     let mut fac = 1.0;
     for _ in 0..CARLSON_MAX_STEPS {
-        let dx = (a.re() - x.re()) / a.re();
-        let dy = (a.re() - y.re()) / a.re();
-        let dz = (a.re() - z.re()) / a.re();
-        if dx.abs().max(dy.abs()).max(dz.abs()) < CARLSON_TOL {
+        if converged(a, [x, y, z]) {
             break;
         }
         let (sx, sy, sz) = (sqrt0(x), sqrt0(y), sqrt0(z));
