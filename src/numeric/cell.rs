@@ -504,6 +504,9 @@ pub fn traction_curve<L: FiberLaw>(
     contractions: &[f64],
     opts: &CellOptions,
 ) -> Result<Vec<CellSolution>, FiberError> {
+    if contractions.is_empty() {
+        return Ok(Vec::new());
+    }
     let loads: Vec<CellLoad> = contractions
         .iter()
         .map(|&u| CellLoad::Contraction(u))
