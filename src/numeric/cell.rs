@@ -817,7 +817,16 @@ fn solve_bounded<L: FiberLaw>(
         }
         Ok([y[0], y[1], y[2], y[3]])
     };
-    let residual = |sigma: f64, _: bool| -> Result<(f64, f64), FiberError> {
+    // Value-only residual on the 2-state flow (cheaper); Err means the shot failed (a fiber
+    // locks, or r <= 0 before the cell), which only happens past the load.
+    let value = |sigma: f64| -> Result<f64, FiberError> {
+        let y = flow_to(law, kernel, s_out, 0.0, [0.0, sigma], opts.rtol)?;
+        event_value(law, kernel, load, y)
+    };
+    let residual = |sigma: f64, with_derivative: bool| -> Result<(f64, f64), FiberError> {
+        if !with_derivative {
+            return Ok((value(sigma)?, f64::NAN));
+        }
         let y = shoot(sigma)?;
         // Increasing in sigma for both loads: g < 0 below the load, g >= 0 past it.
         match load {
@@ -827,12 +836,6 @@ fn solve_bounded<L: FiberLaw>(
                 Ok((l.srr - t, l.srr_lp * y[2] + l.srr_lr * y[3]))
             }
         }
-    };
-    // Value-only residual on the 2-state flow (cheaper); Err means the shot failed (a fiber
-    // locks, or r <= 0 before the cell), which only happens past the load.
-    let value = |sigma: f64| -> Result<f64, FiberError> {
-        let y = flow_to(law, kernel, s_out, 0.0, [0.0, sigma], opts.rtol)?;
-        event_value(law, kernel, load, y)
     };
     // Start from the linear anisotropic annulus with the far-field cone:
     // u = a R^-n + b R^n, u(R_out) = 0, u(Rc) = -uc  =>  er(R_out) = 2 n uc R_out^(-n-1)/(1 - R_out^(-2n)).
