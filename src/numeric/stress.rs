@@ -400,9 +400,9 @@ fn for_each_node<D: Number>(len: D, map: Map, mut f: impl FnMut(D, D, D)) {
             let t_end = (len * 0.5).tan();
             let tau0 = (t_end / ct).asinh();
             let n = match tau0.re() {
-                t if t <= 3.0 => 24,
-                t if t <= 6.0 => 32,
-                t if t <= 10.0 => 48,
+                t if t <= 4.5 => 24,
+                t if t <= 7.0 => 32,
+                t if t <= 11.0 => 48,
                 _ => 64,
             };
             let half = tau0 * 0.5;
