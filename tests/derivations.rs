@@ -1,6 +1,8 @@
 //! The documented derivations (`fibernet::derive`): every topic renders for the paper's parameter
-//! sets, the committed `docs/derivations/*.md` are exactly what the code produces, and the numbers
-//! in the text parse back to the library's values.
+//! sets, the committed `docs/derivations/*.md` are what the code produces (byte for byte here;
+//! on another machine's libm a printed number may differ in its last bits, which is accepted, while
+//! any other change of text or number fails), and the numbers in the text parse back to the
+//! library's values.
 //!
 //! Regenerate the committed documents with
 //! `FIBERNET_REGENERATE=1 cargo test --release --test derivations`.
@@ -91,6 +93,12 @@ fn committed_docs_match_regeneration() {
         let fresh = std::fs::read(path).unwrap();
         match std::fs::read(committed.join(name)) {
             Ok(old) if old == fresh => {}
+            // A last-bit difference in a printed number (another libm or CPU) is not drift.
+            Ok(old)
+                if same_up_to_rounding(
+                    &String::from_utf8_lossy(&old),
+                    &String::from_utf8_lossy(&fresh),
+                ) => {}
             Ok(_) => stale.push(format!("{} differs", name.to_string_lossy())),
             Err(_) => stale.push(format!("{} is missing", name.to_string_lossy())),
         }
@@ -155,4 +163,64 @@ fn numbers_in_the_text_are_the_library_values() {
     .unwrap();
     assert_eq!(value_in_row(&md, r"| $\nu$ |"), 1.0 / 3.0);
     assert_eq!(value_in_row(&md, r"| $E$ |"), 1.0 / 3.0);
+}
+
+/// Whether two documents are the same text with the same numbers up to rounding: every maximal
+/// run of number characters is compared as a number (relative `1e-9`, or absolute `1e-13` for
+/// the rounding-level differences the documents print), everything else byte for byte.
+fn same_up_to_rounding(a: &str, b: &str) -> bool {
+    fn tokens(s: &str) -> Vec<(bool, &str)> {
+        let mut out = Vec::new();
+        let bytes = s.as_bytes();
+        let is_num = |c: u8| c.is_ascii_digit() || matches!(c, b'.' | b'e' | b'-' | b'+');
+        let mut i = 0;
+        while i < bytes.len() {
+            let start = i;
+            // A number starts with a digit, or a sign or point followed by a digit.
+            let starts_number = bytes[i].is_ascii_digit()
+                || (matches!(bytes[i], b'-' | b'.')
+                    && bytes.get(i + 1).is_some_and(|c| c.is_ascii_digit()));
+            if starts_number {
+                i += 1;
+                while i < bytes.len() && is_num(bytes[i]) {
+                    i += 1;
+                }
+                out.push((true, &s[start..i]));
+            } else {
+                while i < bytes.len()
+                    && !(bytes[i].is_ascii_digit()
+                        || (matches!(bytes[i], b'-' | b'.')
+                            && bytes.get(i + 1).is_some_and(|c| c.is_ascii_digit())))
+                {
+                    i += 1;
+                }
+                out.push((false, &s[start..i]));
+            }
+        }
+        out
+    }
+    let (ta, tb) = (tokens(a), tokens(b));
+    ta.len() == tb.len()
+        && ta.iter().zip(&tb).all(|(&(na, x), &(nb, y))| {
+            if x == y {
+                return true;
+            }
+            if !(na && nb) {
+                return false;
+            }
+            match (x.parse::<f64>(), y.parse::<f64>()) {
+                (Ok(u), Ok(v)) => {
+                    (u - v).abs() <= 1e-9 * u.abs().max(v.abs()) || (u - v).abs() <= 1e-13
+                }
+                _ => false,
+            }
+        })
+}
+
+#[test]
+fn rounding_tolerant_comparison() {
+    assert!(same_up_to_rounding("a `1.0000000000000002` b", "a `1.0` b"));
+    assert!(same_up_to_rounding("diff `4.4e-16`", "diff `2.2e-16`"));
+    assert!(!same_up_to_rounding("a `1.001` b", "a `1.0` b"));
+    assert!(!same_up_to_rounding("a `1.0` b", "a `1.0` c"));
 }
