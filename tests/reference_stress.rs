@@ -59,3 +59,34 @@ fn reduced_integrals_and_stresses_match_reference() {
         worst.1
     );
 }
+
+#[test]
+fn large_stretch_without_lock_matches_reference() {
+    // tests/data/stress_large_reference.json (tools/ref_stress_large.py): the material-linear and
+    // bilinear laws at l1 up to 10, where the branch point of |m| nears the taut interval.
+    let data = load("stress_large_reference.json");
+    let mut worst = (0.0f64, String::new());
+    for c in data["cases"].as_array().unwrap() {
+        let law = PaperLaw::new(num(c, "eta").unwrap(), f64::INFINITY).unwrap();
+        let kernel = if c["kernel"] == "unit" {
+            Kernel::Unit
+        } else {
+            Kernel::Virial
+        };
+        let e1 = num(c, "e1").unwrap();
+        let def = match (num(c, "e2"), num(c, "ln_l2")) {
+            (Some(e2), _) => Deformation::from_strains(e1, e2),
+            (None, Some(x)) => Deformation::from_strain_and_log_stretch(e1, x),
+            _ => unreachable!(),
+        };
+        let r = reduced_integrals(&law, kernel, &def).unwrap();
+        for (name, got) in [("i11", r.i11), ("i22", r.i22)] {
+            let e = rel(got, num(c, name).unwrap());
+            if e > worst.0 {
+                worst = (e, format!("{name} {c}"));
+            }
+        }
+    }
+    eprintln!("WORST large {:e} {}", worst.0, worst.1);
+    assert!(worst.0 < STRESS_RTOL, "{:e} {}", worst.0, worst.1);
+}

@@ -371,6 +371,8 @@ fn reduced_integrals_ordered<L: FiberLaw, D: Number>(
 enum Map {
     Plain,
     Sinh(f64),
+    /// Plain, in two panels split at this angle (a singularity near the far end).
+    Split(f64),
 }
 
 /// Gauss–Legendre quadrature over an angle `theta` in `[0, len]`, handing `f` the values
@@ -381,17 +383,24 @@ enum Map {
 /// function (the map is analytic on `[0, pi/2]`, which keeps the convergence of the rule). With a
 /// layer of scale `c` at `theta = 0`, `theta = c sinh(tau)`.
 fn for_each_node<D: Number>(len: D, map: Map, mut f: impl FnMut(D, D, D)) {
+    // Gauss–Legendre in t = tan(theta/2) over [t_lo, t_hi].
+    let mut panel = |t_lo: D, t_hi: D| {
+        let half = (t_hi - t_lo) * 0.5;
+        for &(x, w) in gauss_legendre(N_PLAIN) {
+            let t = t_lo + half * (1.0 + x);
+            let t2 = t * t;
+            let inv = (t2 + 1.0).recip();
+            let c = (-t2 + 1.0) * inv;
+            let sn = t * inv * 2.0;
+            f(c * c, sn * sn, inv * half * (2.0 * w));
+        }
+    };
     match map {
-        Map::Plain => {
-            let half = (len * 0.5).tan() * 0.5;
-            for &(x, w) in gauss_legendre(N_PLAIN) {
-                let t = half * (1.0 + x);
-                let t2 = t * t;
-                let inv = (t2 + 1.0).recip();
-                let c = (-t2 + 1.0) * inv;
-                let sn = t * inv * 2.0;
-                f(c * c, sn * sn, inv * half * (2.0 * w));
-            }
+        Map::Plain => panel(D::zero(), (len * 0.5).tan()),
+        Map::Split(at) => {
+            let t_at = D::from((0.5 * at).tan());
+            panel(D::zero(), t_at);
+            panel(t_at, (len * 0.5).tan());
         }
         Map::Sinh(c) => {
             // The layer sits at theta = i c, i.e. t = tan(theta/2) = i tanh(c/2): map
@@ -445,6 +454,15 @@ fn taut_side<L: FiberLaw, D: Number>(
         let c = (d / g).sqrt().atanh();
         if c < MAP_FRACTION * a0.re() {
             map = Map::Sinh(c);
+        }
+    }
+    if matches!(map, Map::Plain) {
+        // The branch point of |m| at a = pi/2 + i atanh(l2/l1) near the end of [0, a0] (large
+        // l1 without a lock): a second panel next to it.
+        let a0r = a0.re();
+        let d = (FRAC_PI_2 - a0r).hypot((def.l2.re() / l1.re()).min(0.999_999).atanh());
+        if d < 0.3 * a0r {
+            map = Map::Split(a0r - 3.0 * d);
         }
     }
     let gap0 = lock.map(|es| -def.e1 + es);
