@@ -612,14 +612,16 @@ fn solve_infinite<L: FiberLaw>(
         });
     }
     let mut sols: Vec<Option<CellSolution>> = vec![None; loads.len()];
+    // Loads are of one kind and sorted; their events come in order along the trajectory, so the
+    // scan for each starts where the previous one stopped.
+    let mut j = 0;
     for &i in &order {
         let load = loads[i];
         // First accepted step at which the event function is >= 0.
-        let mut j = 0;
         while j < ys.len() && event_value(law, kernel, load, ys[j])? < 0.0 {
             j += 1;
         }
-        let j = j.max(1);
+        j = j.max(1);
         let (s_prev, y_prev) = (xs[j - 1], ys[j - 1]);
         let (s_star, mut y_star) =
             locate_event(law, kernel, load, s_prev, y_prev, xs[j] - s_prev, opts.rtol)?;
