@@ -187,10 +187,10 @@ fn solve_from<L: FiberLaw>(
     .max(1e-300);
     let (lo, hi) = loop {
         let xt = (x0 + dir * d).min(0.0);
-        if xt < -1e200 {
+        if xt < -1e306 {
             return Err(FiberError::NoConvergence {
                 solver: "uniaxial",
-                reason: "no lateral stretch makes the lateral stress vanish".into(),
+                reason: "the lateral stretch would be below exp(-1e306)".into(),
             });
         }
         let (ft, _) = residual(xt, false)?;
