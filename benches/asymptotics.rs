@@ -4,7 +4,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use fibernet::analytic::{far_field, small_strain};
 use fibernet::asymptotic::series::small_stretch_series;
-use fibernet::numeric::cell::{CellLoad, CellOptions, Outer, solve_cell, traction_curve};
+use fibernet::problems::cell::{CellLoad, CellOptions, Outer, solve_cell, traction_curve};
 use fibernet::{Kernel, PaperLaw};
 use std::hint::black_box;
 

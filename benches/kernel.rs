@@ -2,8 +2,9 @@
 //! and of the uniaxial solver (issue 2, item 9).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use fibernet::numeric::stress::{Deformation, stress};
-use fibernet::numeric::uniaxial::{UniaxialInput, solve_uniaxial, sweep_uniaxial};
+use fibernet::kinematics::Deformation;
+use fibernet::kernel::stress::{stress};
+use fibernet::problems::uniaxial::{Stretch, solve_uniaxial, sweep_uniaxial};
 use fibernet::{Kernel, PaperLaw};
 use num_dual::{Dual64, DualSVec64};
 use std::hint::black_box;
@@ -59,7 +60,7 @@ fn uniaxial(c: &mut Criterion) {
     let mut g = c.benchmark_group("uniaxial");
     g.bench_function("one point X=0.5", |b| {
         b.iter(|| {
-            solve_uniaxial(&law, Kernel::Virial, UniaxialInput::Reduced(black_box(0.5))).unwrap()
+            solve_uniaxial(&law, Kernel::Virial, Stretch::Reduced(black_box(0.5))).unwrap()
         })
     });
     g.bench_function("one point X=0.999", |b| {
@@ -67,7 +68,7 @@ fn uniaxial(c: &mut Criterion) {
             solve_uniaxial(
                 &law,
                 Kernel::Virial,
-                UniaxialInput::Reduced(black_box(0.999)),
+                Stretch::Reduced(black_box(0.999)),
             )
             .unwrap()
         })

@@ -78,6 +78,18 @@ pub enum FiberError {
         /// What was asked for.
         what: &'static str,
     },
+    /// A fiber law failed its check (see [`crate::law::check_law`]).
+    #[error("invalid fiber law: {what}")]
+    InvalidLaw {
+        /// What is wrong with it.
+        what: String,
+    },
+    /// A NaN reached a result: a bug or a law that is not regular where the model needs it.
+    #[error("NaN in {at} (is the law regular there?)")]
+    NotANumber {
+        /// Where it arose (the quantity).
+        at: &'static str,
+    },
     /// A root finder or shooting method failed; the message says why.
     #[error("no convergence in {solver}: {reason}")]
     NoConvergence {
@@ -86,4 +98,16 @@ pub enum FiberError {
         /// Why it stopped.
         reason: String,
     },
+}
+
+/// `Ok(x)` for a number that is not NaN, [`FiberError::NotANumber`] naming `at` otherwise.
+///
+/// # Errors
+/// As described.
+pub fn not_nan(x: f64, at: &'static str) -> Result<f64, FiberError> {
+    if x.is_nan() {
+        Err(FiberError::NotANumber { at })
+    } else {
+        Ok(x)
+    }
 }

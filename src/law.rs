@@ -14,51 +14,159 @@
 use crate::Number;
 use crate::error::FiberError;
 
+/// A limiting strain at which a law's taut tension diverges as a double pole,
+/// `T(e) ~ residue/(strain - e)^2` as `e -> strain`.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Lock {
+    /// The limiting strain `eps*`.
+    pub strain: f64,
+    /// The strength `R` of the double pole (it sets the near-lock law of uniaxial stretch,
+    /// [`crate::asymptotic::near_lock`]).
+    pub residue: f64,
+}
+
 /// A single-fiber tension law `T(e)/c0`.
 ///
-/// Implementations must give a tension that is continuous at `e = 0` with `T(0) = 0`; the stress
-/// integrand then vanishes at the crossover angle, which the quadrature relies on.
+/// A law supplies what only it knows, in forms that stay regular at zero strain: the ratio
+/// `T(e)/e` on each branch (so that nothing divides `0/0` when the model expands about the
+/// reference state with a series variable whose value is zero), its strain energy, and an
+/// optional lock. Everything else — the tensions, the stresses, the small-strain stiffnesses, the
+/// series, the far field — the model builds from these. Every method is generic over num-dual's
+/// dual numbers, so one code path gives values, tangent moduli, Jacobians and Taylor coefficients;
+/// for the small-stretch series the ratios are called with a `Taylor` argument whose value is `0`
+/// and must then give its derivatives there (a law whose ratio is `expm1(x)/x` must sum a series
+/// near `x = 0`, not divide).
+///
+/// The branches are evaluated separately: the stress integrals split at the crossover angle and
+/// call each branch on its own side, so no branch is ever chosen by the sign of a rounded strain.
+///
+/// ```
+/// use fibernet::{FiberLaw, Number};
+/// /// T = e + e^3 when taut, T = 0.1 e when buckled.
+/// struct Cubic;
+/// impl FiberLaw for Cubic {
+///     fn taut_ratio<D: Number>(&self, e: D, _gap: Option<D>) -> D { e * e + 1.0 }
+///     fn buckled_ratio<D: Number>(&self, _e: D) -> D { D::from(0.1) }
+///     fn energy<D: Number>(&self, e: D) -> D {
+///         if e.re() < 0.0 { e * e * 0.05 } else { e * e * 0.5 + e.powi(4) * 0.25 }
+///     }
+/// }
+/// assert_eq!(Cubic.small_strain_stiffness(), (1.0, 0.1));
+/// assert_eq!(Cubic.taut_tension(2.0), 10.0);
+/// ```
 pub trait FiberLaw {
-    /// Tension on the taut branch, `e >= 0`.
-    fn taut_tension<D: Number>(&self, e: D) -> D;
+    /// `T(e)/e` on the taut branch, `e >= 0`, regular at `e = 0` (its value there is the
+    /// small-strain stiffness `c(0+)`). `gap` is `eps* - e` for a law with a [`Lock`], formed by
+    /// the caller without cancellation (use it in place of `eps* - e`); `None` otherwise.
+    fn taut_ratio<D: Number>(&self, e: D, gap: Option<D>) -> D;
 
-    /// Tension on the buckled branch, `e < 0`.
-    fn buckled_tension<D: Number>(&self, e: D) -> D;
+    /// `T(e)/e` on the buckled branch, `-1 < e <= 0`, regular at `e = 0` (its value there is
+    /// `c(0-)`).
+    fn buckled_ratio<D: Number>(&self, e: D) -> D;
 
-    /// `T(s phi)/s` on the taut branch, for a strain written as `e = s phi` (the stress kernel
-    /// works with strains scaled by `s`, so that it stays regular as `s -> 0` when `s` carries a
-    /// Taylor series about zero strain). `gap` is `eps* - e`, formed by the caller without
-    /// cancellation, for laws with a lock strain. The default divides `taut_tension(s phi)` by `s`,
-    /// which is singular at `s = 0`; laws meant for small-strain series override it.
-    fn taut_tension_scaled<D: Number>(&self, s: D, phi: D, gap: Option<D>) -> D {
-        let _ = gap;
-        self.taut_tension(s * phi) / s
-    }
-
-    /// `T(s phi)/s` on the buckled branch (see [`FiberLaw::taut_tension_scaled`]).
-    fn buckled_tension_scaled<D: Number>(&self, s: D, phi: D) -> D {
-        self.buckled_tension(s * phi) / s
-    }
-
-    /// Strain energy `U(e) = int_0^e T` per `c0` (used to check the stress against `dW/dl`).
+    /// Strain energy `U(e) = int_0^e T` per `c0`, on both branches (by the sign of `e`).
     fn energy<D: Number>(&self, e: D) -> D;
 
-    /// The limiting strain `eps*` at which the taut tension diverges, if any.
-    fn lock_strain(&self) -> Option<f64>;
-
-    /// The strength `R` of the double pole of the taut tension at the lock,
-    /// `T(e) ~ R/(eps* - e)^2` as `e -> eps*`, if the law has one (it sets the near-lock law of
-    /// uniaxial stretch, [`crate::asymptotic::near_lock`]).
-    fn lock_residue(&self) -> Option<f64> {
+    /// The limiting strain and the strength of its double pole, if the law has a lock.
+    fn lock(&self) -> Option<Lock> {
         None
     }
 
-    /// `Some(eta)` when the buckled branch is exactly linear, `T = eta e`; the stress kernel then
-    /// integrates the buckled side in closed form (Carlson's elliptic integrals).
-    fn buckled_linear_stiffness(&self) -> Option<f64>;
+    /// `Some(eta)` when the buckled branch is exactly linear, `T = eta e`: the stress kernel then
+    /// integrates the buckled side in closed form (Carlson's elliptic integrals), which stays
+    /// exact at any anisotropy. `None` (the default) means quadrature there.
+    fn buckled_linear_stiffness(&self) -> Option<f64> {
+        None
+    }
 
-    /// Small-strain stiffnesses `(c(0+), c(0-))`, the slopes of the two branches at `e = 0`.
-    fn small_strain_stiffness(&self) -> (f64, f64);
+    /// Tension on the taut branch, `e >= 0`: `e` times [`FiberLaw::taut_ratio`].
+    fn taut_tension<D: Number>(&self, e: D) -> D {
+        let gap = self.lock().map(|l| -e + l.strain);
+        e * self.taut_ratio(e, gap)
+    }
+
+    /// Tension on the buckled branch, `e < 0`: `e` times [`FiberLaw::buckled_ratio`].
+    fn buckled_tension<D: Number>(&self, e: D) -> D {
+        e * self.buckled_ratio(e)
+    }
+
+    /// Tension at a strain of either sign.
+    fn tension(&self, e: f64) -> f64 {
+        if e < 0.0 {
+            self.buckled_tension(e)
+        } else {
+            self.taut_tension(e)
+        }
+    }
+
+    /// The limiting strain `eps*`, if any.
+    fn lock_strain(&self) -> Option<f64> {
+        self.lock().map(|l| l.strain)
+    }
+
+    /// The strength `R` of the double pole at the lock, if any.
+    fn lock_residue(&self) -> Option<f64> {
+        self.lock().map(|l| l.residue)
+    }
+
+    /// The buckling ratio `eta = c(0-)/c(0+)`, which alone sets the small-strain closed forms
+    /// (`nu_c`, the far-field exponent `n`).
+    fn stiffness_ratio(&self) -> f64 {
+        let (taut, buckled) = self.small_strain_stiffness();
+        buckled / taut
+    }
+
+    /// Small-strain stiffnesses `(c(0+), c(0-))`, the ratios `T/e` of the two branches at `e = 0`.
+    fn small_strain_stiffness(&self) -> (f64, f64) {
+        let gap = self.lock().map(|l| l.strain);
+        (self.taut_ratio(0.0, gap), self.buckled_ratio(0.0))
+    }
+}
+
+/// Check a law once, where a model is built: finite positive small-strain stiffnesses with the
+/// buckled one not above the taut one (the ratio `eta` in `(0, 1]` that the closed forms cover),
+/// a positive finite lock strain and residue, and finite tensions and energies on a probe of
+/// strains. A law that fails is refused here with the reason, instead of giving NaN later.
+///
+/// # Errors
+/// [`FiberError::InvalidLaw`] naming what is wrong.
+pub fn check_law<L: FiberLaw>(law: &L) -> Result<(), FiberError> {
+    let bad = |what: String| Err(FiberError::InvalidLaw { what });
+    let (taut, buckled) = law.small_strain_stiffness();
+    if !(taut.is_finite() && taut > 0.0) {
+        return bad(format!("c(0+) = T/e at e = 0+ must be finite and > 0, got {taut:.6e}"));
+    }
+    if !(buckled.is_finite() && buckled > 0.0 && buckled <= taut) {
+        return bad(format!(
+            "c(0-) = T/e at e = 0- must be in (0, c(0+)] = (0, {taut:.6e}], got {buckled:.6e}"
+        ));
+    }
+    if let Some(lock) = law.lock()
+        && !(lock.strain.is_finite()
+            && lock.strain > 0.0
+            && lock.residue.is_finite()
+            && lock.residue > 0.0)
+    {
+        return bad(format!(
+            "the lock needs a finite strain > 0 and residue > 0, got {:.6e} and {:.6e}",
+            lock.strain, lock.residue
+        ));
+    }
+    let top = law.lock_strain().unwrap_or(1.0);
+    for f in [-0.9f64, -0.5, -0.1, -1e-8] {
+        let (t, u) = (law.buckled_tension(f), law.energy(f));
+        if !(t.is_finite() && u.is_finite() && t < 0.0 && u >= 0.0) {
+            return bad(format!("buckled branch at e = {f}: T = {t:.6e}, U = {u:.6e}"));
+        }
+    }
+    for f in [1e-8f64, 0.1, 0.5, 0.9] {
+        let e = f * top;
+        let (t, u) = (law.taut_tension(e), law.energy(e));
+        if !(t.is_finite() && u.is_finite() && t > 0.0 && u >= 0.0) {
+            return bad(format!("taut branch at e = {e:.6e}: T = {t:.6e}, U = {u:.6e}"));
+        }
+    }
+    Ok(())
 }
 
 /// The paper's law (eq:cell_T): `T = eta e` for `e < 0`, `T = e/(1 - e/eps*)^2` for
@@ -74,7 +182,7 @@ pub trait FiberLaw {
 /// approx::assert_relative_eq!(law.taut_tension(0.15), 0.6, max_relative = 1e-15);
 /// assert!(PaperLaw::new(0.0, 0.3).is_err());
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct PaperLaw {
     eta: f64,
     eps_star: f64,
@@ -125,28 +233,17 @@ impl PaperLaw {
 }
 
 impl FiberLaw for PaperLaw {
-    fn taut_tension<D: Number>(&self, e: D) -> D {
+    fn taut_ratio<D: Number>(&self, e: D, gap: Option<D>) -> D {
         if self.eps_star.is_infinite() {
-            return e;
+            return D::one();
         }
-        let g = -e / self.eps_star + 1.0;
-        e / (g * g)
+        // T/e = 1/(1 - e/eps*)^2 = (eps*/gap)^2.
+        let g = gap.unwrap_or_else(|| -e + self.eps_star) / self.eps_star;
+        (g * g).recip()
     }
 
-    fn buckled_tension<D: Number>(&self, e: D) -> D {
-        e * self.eta
-    }
-
-    fn taut_tension_scaled<D: Number>(&self, s: D, phi: D, gap: Option<D>) -> D {
-        if self.eps_star.is_infinite() {
-            return phi;
-        }
-        let g = gap.unwrap_or_else(|| -(s * phi) + self.eps_star) / self.eps_star;
-        phi / (g * g)
-    }
-
-    fn buckled_tension_scaled<D: Number>(&self, _s: D, phi: D) -> D {
-        phi * self.eta
+    fn buckled_ratio<D: Number>(&self, _e: D) -> D {
+        D::from(self.eta)
     }
 
     fn energy<D: Number>(&self, e: D) -> D {
@@ -171,54 +268,101 @@ impl FiberLaw for PaperLaw {
         (u / one_minus + (-u).ln_1p()) * es2
     }
 
-    fn lock_strain(&self) -> Option<f64> {
-        self.eps_star.is_finite().then_some(self.eps_star)
-    }
-
-    fn lock_residue(&self) -> Option<f64> {
+    fn lock(&self) -> Option<Lock> {
         // T = e eps*^2/(eps* - e)^2 -> eps*^3/(eps* - e)^2.
-        self.eps_star.is_finite().then(|| self.eps_star.powi(3))
+        self.eps_star.is_finite().then(|| Lock {
+            strain: self.eps_star,
+            residue: self.eps_star.powi(3),
+        })
     }
 
     fn buckled_linear_stiffness(&self) -> Option<f64> {
         Some(self.eta)
-    }
-
-    fn small_strain_stiffness(&self) -> (f64, f64) {
-        (1.0, self.eta)
     }
 }
 
 /// The material-linear law `T = e` on both branches, as a separate implementation of
 /// [`FiberLaw`]. It gives the same numbers as `PaperLaw::material_linear()`; tests use the pair
 /// to check that the integrals do not depend on which law type they are handed.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct LinearLaw;
 
 impl FiberLaw for LinearLaw {
-    fn taut_tension<D: Number>(&self, e: D) -> D {
-        e
+    fn taut_ratio<D: Number>(&self, _e: D, _gap: Option<D>) -> D {
+        D::one()
     }
-    fn buckled_tension<D: Number>(&self, e: D) -> D {
-        e
-    }
-    fn taut_tension_scaled<D: Number>(&self, _s: D, phi: D, _gap: Option<D>) -> D {
-        phi
-    }
-    fn buckled_tension_scaled<D: Number>(&self, _s: D, phi: D) -> D {
-        phi
+    fn buckled_ratio<D: Number>(&self, _e: D) -> D {
+        D::one()
     }
     fn energy<D: Number>(&self, e: D) -> D {
         e * e * 0.5
     }
-    fn lock_strain(&self) -> Option<f64> {
-        None
-    }
     fn buckled_linear_stiffness(&self) -> Option<f64> {
         Some(1.0)
     }
-    fn small_strain_stiffness(&self) -> (f64, f64) {
-        (1.0, 1.0)
+}
+
+/// The provided laws, selectable at run time (the command line and the bindings build one from
+/// their arguments). It is itself a [`FiberLaw`] that forwards to the law it holds.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[serde(tag = "law", rename_all = "snake_case")]
+pub enum Law {
+    /// [`PaperLaw`].
+    Paper(PaperLaw),
+    /// [`LinearLaw`].
+    Linear(LinearLaw),
+}
+
+impl Law {
+    /// Buckling ratio `c(0-)/c(0+)`.
+    pub fn eta(&self) -> f64 {
+        match self {
+            Law::Paper(l) => l.eta(),
+            Law::Linear(_) => 1.0,
+        }
+    }
+    /// Limiting strain (`inf` without a lock).
+    pub fn eps_star(&self) -> f64 {
+        self.lock_strain().unwrap_or(f64::INFINITY)
+    }
+}
+
+impl From<PaperLaw> for Law {
+    fn from(l: PaperLaw) -> Self {
+        Law::Paper(l)
+    }
+}
+
+impl From<LinearLaw> for Law {
+    fn from(l: LinearLaw) -> Self {
+        Law::Linear(l)
+    }
+}
+
+macro_rules! forward {
+    ($self:ident, $l:ident => $e:expr) => {
+        match $self {
+            Law::Paper($l) => $e,
+            Law::Linear($l) => $e,
+        }
+    };
+}
+
+impl FiberLaw for Law {
+    fn taut_ratio<D: Number>(&self, e: D, gap: Option<D>) -> D {
+        forward!(self, l => l.taut_ratio(e, gap))
+    }
+    fn buckled_ratio<D: Number>(&self, e: D) -> D {
+        forward!(self, l => l.buckled_ratio(e))
+    }
+    fn energy<D: Number>(&self, e: D) -> D {
+        forward!(self, l => l.energy(e))
+    }
+    fn lock(&self) -> Option<Lock> {
+        forward!(self, l => l.lock())
+    }
+    fn buckled_linear_stiffness(&self) -> Option<f64> {
+        forward!(self, l => l.buckled_linear_stiffness())
     }
 }
 
@@ -281,24 +425,41 @@ mod tests {
     }
 
     #[test]
-    fn scaled_forms_agree_with_plain_form() {
+    fn ratios_agree_with_tensions() {
         let law = PaperLaw::new(0.05, 0.3).unwrap();
-        let (s, phi) = (0.5, 0.246);
-        let e = s * phi;
+        let e: f64 = 0.123;
         approx::assert_relative_eq!(
-            law.taut_tension_scaled(s, phi, Some(0.3 - e)) * s,
+            law.taut_ratio(e, Some(0.3 - e)) * e,
             law.taut_tension(e),
             max_relative = 1e-15
         );
         approx::assert_relative_eq!(
-            law.taut_tension_scaled(s, phi, None) * s,
-            law.taut_tension(e),
+            law.taut_ratio(e, None) * e,
+            e / (1.0 - e / 0.3).powi(2),
             max_relative = 1e-15
         );
-        approx::assert_relative_eq!(
-            law.buckled_tension_scaled(s, -phi) * s,
-            law.buckled_tension(-e),
-            max_relative = 1e-15
-        );
+        assert_eq!(law.buckled_ratio(-e), 0.05);
+        assert_eq!(law.small_strain_stiffness(), (1.0, 0.05));
+        assert_eq!(Law::from(law).taut_tension(e), law.taut_tension(e));
+    }
+
+    #[test]
+    fn check_law_refuses_bad_laws() {
+        struct Nan;
+        impl FiberLaw for Nan {
+            fn taut_ratio<D: Number>(&self, e: D, _gap: Option<D>) -> D {
+                // expm1(e)/e without a series: 0/0 at e = 0.
+                e.exp_m1() / e
+            }
+            fn buckled_ratio<D: Number>(&self, _e: D) -> D {
+                D::from(0.5)
+            }
+            fn energy<D: Number>(&self, e: D) -> D {
+                e * e
+            }
+        }
+        assert!(matches!(check_law(&Nan), Err(FiberError::InvalidLaw { .. })));
+        assert!(check_law(&PaperLaw::new(0.05, 0.3).unwrap()).is_ok());
+        assert!(check_law(&LinearLaw).is_ok());
     }
 }

@@ -5,8 +5,9 @@
 mod common;
 use common::{AD_FD_RTOL, rel};
 use fibernet::analytic::small_strain;
-use fibernet::numeric::stress::{Deformation, energy_density, stress, tangent_stiffness};
-use fibernet::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
+use fibernet::kinematics::Deformation;
+use fibernet::kernel::stress::{energy_density, stress, tangent_stiffness};
+use fibernet::problems::uniaxial::{Stretch, solve_uniaxial};
 use fibernet::{Kernel, LinearLaw, PaperLaw};
 use num_dual::{Dual64, first_derivative};
 use proptest::prelude::*;
@@ -73,10 +74,10 @@ proptest! {
         x in 0.02f64..0.97,
     ) {
         let law = PaperLaw::new(eta, es).unwrap();
-        let p = solve_uniaxial(&law, Kernel::Virial, UniaxialInput::Reduced(x)).unwrap();
+        let p = solve_uniaxial(&law, Kernel::Virial, Stretch::Reduced(x)).unwrap();
         let h = 1e-6 * es;
-        let sp = solve_uniaxial(&law, Kernel::Virial, UniaxialInput::Strain(es * x + h)).unwrap();
-        let sm = solve_uniaxial(&law, Kernel::Virial, UniaxialInput::Strain(es * x - h)).unwrap();
+        let sp = solve_uniaxial(&law, Kernel::Virial, Stretch::Strain(es * x + h)).unwrap();
+        let sm = solve_uniaxial(&law, Kernel::Virial, Stretch::Strain(es * x - h)).unwrap();
         let fd = (sp.sigma_zz - sm.sigma_zz) / (2.0 * h);
         prop_assert!(rel(p.e_tangent, fd) < 1e-5, "{} vs {}", p.e_tangent, fd);
         let fdx = (sp.ln_lambda_x - sm.ln_lambda_x) / (2.0 * h);
@@ -94,14 +95,14 @@ proptest! {
         // branches: quadrature (l2/l1 >= 1/2), Carlson closed form, logarithmic limit (< 1e-9).
         let law = PaperLaw::new(eta, es).unwrap();
         let e1 = es * x1;
-        let r = fibernet::numeric::stress::reduced_integrals(
+        let r = fibernet::kernel::stress::reduced_integrals(
             &law,
             Kernel::Virial,
             &Deformation::from_strain_and_log_stretch(Dual64::from(e1), Dual64::new(ln_l2, 1.0)),
         )
         .unwrap();
         let f = |x: f64| {
-            fibernet::numeric::stress::reduced_integrals(&law, Kernel::Virial, &Deformation::from_strain_and_log_stretch(e1, x))
+            fibernet::kernel::stress::reduced_integrals(&law, Kernel::Virial, &Deformation::from_strain_and_log_stretch(e1, x))
                 .unwrap()
                 .i22
         };

@@ -5,7 +5,7 @@
 mod common;
 use common::loglog_slope;
 use fibernet::asymptotic::near_lock::near_lock;
-use fibernet::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
+use fibernet::problems::uniaxial::{Stretch, solve_uniaxial};
 use fibernet::{Kernel, PaperLaw};
 
 #[test]
@@ -18,7 +18,7 @@ fn near_lock_law_rates() {
             .collect();
         let (mut lead, mut full) = (vec![], vec![]);
         for &d in &deltas {
-            let p = solve_uniaxial(&law, Kernel::Virial, UniaxialInput::Strain(es - d)).unwrap();
+            let p = solve_uniaxial(&law, Kernel::Virial, Stretch::Strain(es - d)).unwrap();
             let lead_ln_k = (1.0 + es - d).ln() - nl.ln_lateral_leading(d);
             lead.push(lead_ln_k / p.ln_k - 1.0);
             full.push(nl.ln_k(d) - p.ln_k);

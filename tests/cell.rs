@@ -6,7 +6,7 @@ mod common;
 use common::{loglog_slope, rel};
 use fibernet::analytic::far_field;
 use fibernet::asymptotic::far_field::far_field_curve;
-use fibernet::numeric::cell::{
+use fibernet::problems::cell::{
     CellLoad, CellOptions, CellSolution, Outer, solve_cell, traction_curve,
 };
 use fibernet::{FiberError, Kernel, PaperLaw};

@@ -5,7 +5,7 @@ mod common;
 use approx::assert_relative_eq;
 use common::loglog_slope;
 use fibernet::analytic::{far_field, lock, small_strain};
-use fibernet::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
+use fibernet::problems::uniaxial::{Stretch, solve_uniaxial};
 use fibernet::{Kernel, PaperLaw};
 use std::f64::consts::{FRAC_2_PI, PI};
 
@@ -53,7 +53,7 @@ fn uniaxial_lambda_x_near_lock_public_values() {
     // issue 2: 1.122320911e-19 (10 significant digits).
     let law = PaperLaw::new(0.05, 0.3).unwrap();
     let lx = |x| {
-        solve_uniaxial(&law, Kernel::Virial, UniaxialInput::Reduced(x))
+        solve_uniaxial(&law, Kernel::Virial, Stretch::Reduced(x))
             .unwrap()
             .lambda_x
     };
@@ -82,7 +82,7 @@ fn nu_approaches_nu_c_linearly() {
         let errs: Vec<f64> = es_
             .iter()
             .map(|&e| {
-                solve_uniaxial(&law, Kernel::Virial, UniaxialInput::Strain(e))
+                solve_uniaxial(&law, Kernel::Virial, Stretch::Strain(e))
                     .unwrap()
                     .nu
                     - nu_c
@@ -110,7 +110,7 @@ fn nu_and_fb_approach_lock_limits_linearly() {
         let mut fb_err = vec![];
         for &d in &deltas {
             let p =
-                solve_uniaxial(&law, Kernel::Virial, UniaxialInput::Reduced(1.0 - d / es)).unwrap();
+                solve_uniaxial(&law, Kernel::Virial, Stretch::Reduced(1.0 - d / es)).unwrap();
             nu_err.push(p.nu - nu_lock);
             fb_err.push(p.fb - fb_lock);
             assert_relative_eq!(

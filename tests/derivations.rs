@@ -7,7 +7,7 @@
 //! Regenerate the committed documents with
 //! `FIBERNET_REGENERATE=1 cargo test --release --test derivations`.
 
-use fibernet::derive::{derive, file_name, paper_sets, topics, write_all};
+use fibernet::report::derive::{derive, file_name, paper_sets, topics, write_all};
 use fibernet::{Kernel, PaperLaw};
 use std::path::{Path, PathBuf};
 

@@ -1,7 +1,7 @@
 //! `fibernet::figures`: every panel of the paper's sections 3 and 4 is written, is well-formed
 //! SVG, and holds the curves the library says it drew, inside the picture.
 
-use fibernet::figures::{FigureError, Manifest, render_all};
+use fibernet::report::figures::{FigureError, Manifest, render_all};
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
@@ -267,7 +267,7 @@ fn an_unwritable_folder_is_an_io_error() {
     std::fs::create_dir_all(&tmp.0).unwrap();
     let file = tmp.0.join("not-a-folder");
     std::fs::write(&file, "x").unwrap();
-    match fibernet::figures::render_uniaxial(&file) {
+    match fibernet::report::figures::render_uniaxial(&file) {
         Err(FigureError::Io(_)) => {}
         other => panic!("expected FigureError::Io, got {other:?}"),
     }

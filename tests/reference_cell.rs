@@ -5,7 +5,7 @@
 
 mod common;
 use common::{load, num, nums, rel};
-use fibernet::numeric::cell::{CellLoad, CellOptions, Outer, solve_cell};
+use fibernet::problems::cell::{CellLoad, CellOptions, Outer, solve_cell};
 use fibernet::{Kernel, PaperLaw};
 
 #[test]

@@ -3,7 +3,7 @@
 
 mod common;
 use common::{UNIAXIAL_RTOL, load, num, rel};
-use fibernet::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
+use fibernet::problems::uniaxial::{Stretch, solve_uniaxial};
 use fibernet::{Kernel, PaperLaw};
 
 #[test]
@@ -17,7 +17,7 @@ fn uniaxial_points_match_reference() {
         let es = num(c, "eps_star").unwrap_or(f64::INFINITY);
         let law = PaperLaw::new(eta, es).unwrap();
         let e1 = num(c, "e1").unwrap();
-        let p = solve_uniaxial(&law, Kernel::Virial, UniaxialInput::Strain(e1)).unwrap();
+        let p = solve_uniaxial(&law, Kernel::Virial, Stretch::Strain(e1)).unwrap();
         let checks = [
             ("ln_lx", p.ln_lambda_x, num(c, "ln_lx").unwrap()),
             ("nu", p.nu, num(c, "nu").unwrap()),

@@ -5,7 +5,7 @@
 mod common;
 use common::{load, loglog_slope, nums};
 use fibernet::asymptotic::series::small_stretch_series;
-use fibernet::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
+use fibernet::problems::uniaxial::{Stretch, solve_uniaxial};
 use fibernet::{Kernel, PaperLaw};
 
 #[test]
@@ -48,7 +48,7 @@ fn truncation_error_has_order_n_plus_one() {
     let nus: Vec<f64> = es
         .iter()
         .map(|&e| {
-            solve_uniaxial(&law, Kernel::Virial, UniaxialInput::Strain(e))
+            solve_uniaxial(&law, Kernel::Virial, Stretch::Strain(e))
                 .unwrap()
                 .nu
         })

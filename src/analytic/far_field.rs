@@ -29,7 +29,7 @@ pub fn far_field_residual<D: Number>(eta: D, a0: D) -> D {
 }
 
 /// Far-field crossover angle `alpha0_far(eta) = atan(sqrt n)`, by safeguarded Newton from the
-/// `eta -> 0` or `eta -> 1` law ([`crate::asymptotic::eta_laws::alpha0_far_start`]), lifted to
+/// `eta -> 0` or `eta -> 1` law ([`crate::analytic::eta_laws::alpha0_far_start`]), lifted to
 /// dual numbers by implicit differentiation.
 ///
 /// # Errors
@@ -39,7 +39,7 @@ pub fn alpha0_far<D: Number>(eta: D) -> Result<D, FiberError> {
     if e.is_nan() || e <= 0.0 || e > 1.0 {
         return Err(FiberError::EtaOutOfRange { eta: e });
     }
-    let guess = crate::asymptotic::eta_laws::alpha0_far_start(e);
+    let guess = crate::analytic::eta_laws::alpha0_far_start(e);
     let f = |a: f64, with_derivative: bool| {
         if with_derivative {
             Ok(first_derivative(

@@ -2,10 +2,10 @@
 
 use crate::analytic::{far_field, lock, small_strain};
 use crate::error::FiberError;
-use crate::law::PaperLaw;
+use crate::law::FiberLaw;
 
-/// The closed-form and asymptotic limits of a [`PaperLaw`] (INTERFACE.md `limits`).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The closed-form and asymptotic limits of a law (`fibernet limits`).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Limits {
     /// Small-strain Poisson ratio `nu_c` (eq:nu0_transcendental).
     pub nu_c: f64,
@@ -40,17 +40,19 @@ pub struct Limits {
 ///
 /// # Errors
 /// Only if a solve fails (it does not for valid laws).
-pub fn limits(law: &PaperLaw) -> Result<Limits, FiberError> {
-    let eta = law.eta();
+pub fn limits<L: FiberLaw>(law: &L) -> Result<Limits, FiberError> {
+    let eta = law.stiffness_ratio();
+    let (c_taut, _) = law.small_strain_stiffness();
     let alpha0_c = small_strain::alpha0_c(eta)?;
     let nu_c = small_strain::nu_c(eta)?;
     let alpha0_far = far_field::alpha0_far(eta)?;
-    let es = law.eps_star();
+    let es = law.lock_strain().unwrap_or(f64::INFINITY);
     let finite = es.is_finite();
     Ok(Limits {
         nu_c,
         alpha0_c,
-        e0_zz: small_strain::e0_zz(eta)?,
+        // E0_zz is linear in the stiffnesses: c(0+) times its value at c(0+) = 1.
+        e0_zz: c_taut * small_strain::e0_zz(eta)?,
         fb_small: 1.0 - std::f64::consts::FRAC_2_PI * alpha0_c,
         rho_slope: nu_c - 1.0,
         n: alpha0_far.tan().powi(2),

@@ -9,8 +9,8 @@
 //! * [`limits`]: every limit of one law at once (`fibernet limits`).
 //! * [`lock`]: limits at the stiffening lock (eq:nuinf and the buckled fraction there).
 
+pub mod eta_laws;
 pub mod far_field;
-pub mod kinematics;
 pub mod limits;
 pub mod lock;
 pub mod small_strain;

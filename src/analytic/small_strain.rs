@@ -133,7 +133,7 @@ fn check_eta(eta: f64) -> Result<(), FiberError> {
 
 /// Small-strain crossover angle `alpha0_c(eta)`, the root of [`nu_c_residual`] in `(0, pi/2)`,
 /// solved by safeguarded Newton started from the `eta -> 0` or `eta -> 1` law
-/// ([`crate::asymptotic::eta_laws::alpha0_c_start`]) and lifted to dual numbers by implicit
+/// ([`crate::analytic::eta_laws::alpha0_c_start`]) and lifted to dual numbers by implicit
 /// differentiation (so `d alpha0_c/d eta` is exact).
 ///
 /// # Errors
@@ -141,7 +141,7 @@ fn check_eta(eta: f64) -> Result<(), FiberError> {
 pub fn alpha0_c<D: Number>(eta: D) -> Result<D, FiberError> {
     let e = eta.re();
     check_eta(e)?;
-    let guess = crate::asymptotic::eta_laws::alpha0_c_start(e);
+    let guess = crate::analytic::eta_laws::alpha0_c_start(e);
     let f = |a: f64, with_derivative: bool| {
         if with_derivative {
             Ok(first_derivative(

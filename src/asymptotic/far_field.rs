@@ -2,7 +2,7 @@
 //! appendix "Far-Field Decay").
 //!
 //! The solutions of eq:cell_ode that decay at infinity lie on one invariant curve of the
-//! autonomous system of [`crate::numeric::cell`]. Written as a graph over the hoop strain
+//! autonomous system of [`crate::problems::cell`]. Written as a graph over the hoop strain
 //! `eps = -ep = |u|/R`,
 //!
 //! ```text
@@ -27,7 +27,8 @@ use crate::analytic::far_field::exponent;
 use crate::asymptotic::small_strain::effective_eta;
 use crate::error::FiberError;
 use crate::law::FiberLaw;
-use crate::numeric::stress::{Deformation, Kernel, stress};
+use crate::kinematics::Deformation;
+use crate::kernel::stress::{Kernel, stress};
 use nalgebra::{Const, U1};
 use num_dual::{Dual64, DualVec};
 
@@ -60,7 +61,7 @@ fn g_at_zero<L: FiberLaw>(
 }
 
 /// The far-field invariant curve `er = n eps + h eps^2` (module docs).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct FarFieldCurve {
     /// Decay exponent `n(eta)` (eq:ff_beta).
     pub n: f64,

@@ -6,7 +6,6 @@
 //! * [`series`]: Taylor series of `nu`, `lambda_x`, `rho`, `E_zz` about `lz = 1`, to any order.
 //! * [`small_strain`]: the small-stretch start `lx = 1 - nu_c (lz - 1)` of the uniaxial sweeps.
 
-pub mod eta_laws;
 pub mod far_field;
 pub mod near_lock;
 pub mod series;

@@ -26,7 +26,7 @@ use crate::numeric::quadrature::gauss_legendre;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// The near-lock law `ln lx = -C delta^(-1/2) + D` (module docs).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct NearLock {
     /// Leading coefficient `C` (closed form).
     pub c: f64,
@@ -91,8 +91,10 @@ pub fn near_lock<L: FiberLaw>(law: &L) -> Result<NearLock, FiberError> {
         let (s, c) = a.sin_cos();
         let m = big_l * c;
         let e = m - 1.0;
-        let gap = big_l * (1.0 - c);
-        let t = law.taut_tension_scaled(1.0, e, Some(gap));
+        // gap = eps* - e = L (1 - cos a) = 2 L sin^2(a/2), without the cancellation of 1 - cos.
+        let sh = (0.5 * a).sin();
+        let gap = 2.0 * big_l * sh * sh;
+        let t = e * law.taut_ratio(e, Some(gap));
         k0 += half * w * (t * s * s / m - pole / (a * a));
     }
     let big_s0 = 0.5 * (FRAC_PI_2 - a0) + 0.5 * s0 * c0;

@@ -4,7 +4,7 @@
 //! `Sigma_xx = 0` is `I_22(e, -e nu) = 0`, which vanishes identically at `e = 0`; on the kernel's
 //! scaled strains (`Deformation::from_scaled_strains(e, 1, -nu)`, which returns `I_22/e`) it is a
 //! regular equation `G(e, nu) = 0` whose root at `e = 0` is `nu_c`. The coefficients of `nu(e)` are
-//! found by Newton's method on truncated Taylor series ([`crate::numeric::taylor::Taylor`]):
+//! found by Newton's method on truncated Taylor series ([`taylor::Taylor`]):
 //! `nu <- nu - G(e, nu)/G_nu(0, nu_c)`, each step exact to one more order (the error at order `k`
 //! meets only the constant `G_nu(0, nu_c)`), so `N` steps give `N` orders; no finite differences
 //! and no fits. Then `lambda_x = 1 - e nu`, `rho/rho0 = 1/((1 + e)(1 - e nu))`, and
@@ -19,8 +19,9 @@ use crate::analytic::small_strain::nu_c;
 use crate::asymptotic::small_strain::effective_eta;
 use crate::error::FiberError;
 use crate::law::FiberLaw;
-use crate::numeric::stress::{Deformation, Kernel, reduced_integrals};
-use crate::numeric::taylor::Taylor;
+use crate::kinematics::Deformation;
+use crate::kernel::stress::{Kernel, reduced_integrals};
+use taylor::Taylor;
 use num_dual::{Dual64, DualNum, first_derivative};
 use std::f64::consts::FRAC_2_PI;
 
@@ -29,7 +30,7 @@ pub const MAX_ORDER: usize = 24;
 
 /// Taylor coefficients about `lz = 1` in `e = lz - 1`, lowest order first (INTERFACE.md
 /// `series`).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SmallStretchSeries {
     /// Poisson ratio `nu(e)`; `nu[0] = nu_c`.
     pub nu: Vec<f64>,

@@ -7,8 +7,7 @@ use crate::law::FiberLaw;
 
 /// The ratio `eta = c(0-)/c(0+)` of a law's small-strain stiffnesses, which alone sets `nu_c`.
 pub fn effective_eta<L: FiberLaw>(law: &L) -> f64 {
-    let (taut, buckled) = law.small_strain_stiffness();
-    buckled / taut
+    law.stiffness_ratio()
 }
 
 /// `ln lx` of the small-strain asymptote `lx = 1 - nu_c e1`, or `None` where it is not positive

@@ -4,7 +4,7 @@ mod output;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use fibernet::analytic::limits::limits;
-use fibernet::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
+use fibernet::problems::uniaxial::{Stretch, solve_uniaxial};
 use fibernet::{FiberError, Kernel, PaperLaw};
 use output::{Format, Record};
 
@@ -314,9 +314,9 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
         Command::Uniaxial(args) => uniaxial(args, out),
         Command::Cell(args) => cell(args, out),
         Command::Derive { topic, list, law } => {
-            let names: Vec<&str> = fibernet::derive::topics().iter().map(|t| t.name).collect();
+            let names: Vec<&str> = fibernet::report::derive::topics().iter().map(|t| t.name).collect();
             if list {
-                for t in fibernet::derive::topics() {
+                for t in fibernet::report::derive::topics() {
                     out.push_str(&format!("{:<14} {}\n", t.name, t.title));
                 }
                 return Ok(());
@@ -338,7 +338,7 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
                 (LawName::Paper, None) if law.eps_star.is_infinite() => PaperLaw::new(0.05, 0.3)?,
                 _ => law.law()?,
             };
-            out.push_str(&fibernet::derive::derive(&topic, &l, law.kernel())?);
+            out.push_str(&fibernet::report::derive::derive(&topic, &l, law.kernel())?);
             Ok(())
         }
         Command::Series { law, order, json } => {
@@ -353,7 +353,7 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
         }
         Command::Figures { out: dir } => {
             let written =
-                fibernet::figures::render_all(&dir).map_err(|e| UserError(e.to_string()))?;
+                fibernet::report::figures::render_all(&dir).map_err(|e| UserError(e.to_string()))?;
             for m in written {
                 out.push_str(&format!("{}\n", dir.join(&m.file).display()));
             }
@@ -363,7 +363,7 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
 }
 
 fn cell(args: CellArgs, out: &mut String) -> Result<(), UserError> {
-    use fibernet::numeric::cell::{CellLoad, CellOptions, Outer, solve_cell, traction_curve};
+    use fibernet::problems::cell::{CellLoad, CellOptions, Outer, solve_cell, traction_curve};
     let law = args.law.law()?;
     let kernel = args.law.kernel();
     let format = if args.json {
@@ -460,7 +460,7 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
         // Progress on stderr for long sweeps, only when a person is watching.
         let show = n >= 50_000 && std::io::IsTerminal::is_terminal(&std::io::stderr());
         let mut last = 0;
-        let pts = fibernet::numeric::uniaxial::sweep_uniaxial_with_progress(
+        let pts = fibernet::problems::uniaxial::sweep_uniaxial_with_progress(
             &law,
             kernel,
             n as usize,
@@ -481,8 +481,8 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
         return Ok(());
     }
     let input = match (args.stretch, args.reduced) {
-        (Some(l), _) => UniaxialInput::Stretch(l),
-        (None, Some(x)) => UniaxialInput::Reduced(x),
+        (Some(l), _) => Stretch::Axial(l),
+        (None, Some(x)) => Stretch::Reduced(x),
         _ => unreachable!("clap requires one of --stretch, --reduced, --sweep"),
     };
     let p = solve_uniaxial(&law, kernel, input)?;

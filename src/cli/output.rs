@@ -2,8 +2,8 @@
 //! logarithm beside them), CSV and readable tables.
 
 use clap::ValueEnum;
-use fibernet::numeric::cell::CellSolution;
-use fibernet::numeric::uniaxial::UniaxialPoint;
+use fibernet::problems::cell::CellSolution;
+use fibernet::problems::uniaxial::UniaxialPoint;
 use serde_json::{Map, Value};
 
 /// Output formats.

@@ -1,9 +1,8 @@
-//! Numerical methods: quadrature and Carlson integrals, a safeguarded root finder, the stress
-//! kernel (SPEC §3) and the uniaxial equilibrium (SPEC §4).
+//! Numerical methods with no physics in them: Gauss–Legendre rules and Carlson's elliptic
+//! integrals ([`quadrature`]), a safeguarded Newton–bisection root finder over residuals generic in
+//! the number type ([`roots`]), and the one wrapper around the ODE integrator that the cell solver
+//! uses ([`ode`]).
 
-pub mod cell;
+pub mod ode;
 pub mod quadrature;
 pub mod roots;
-pub mod stress;
-pub mod taylor;
-pub mod uniaxial;

@@ -4,8 +4,8 @@ use super::doc::{CHECK_HEAD, Doc, NUM_HEAD, check, cross_check, opaque, rate, ro
 use crate::asymptotic::near_lock::near_lock;
 use crate::error::FiberError;
 use crate::law::{FiberLaw, PaperLaw};
-use crate::numeric::stress::Kernel;
-use crate::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
+use crate::kernel::stress::Kernel;
+use crate::problems::uniaxial::{Stretch, solve_uniaxial};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 pub(crate) fn render(d: &mut Doc, law: &PaperLaw, kernel: Kernel) -> Result<(), FiberError> {
@@ -130,7 +130,7 @@ $D$. From the two solver values alone, $C$ and $D$ are also estimated by the sec
         let mut rows = Vec::new();
         let mut pts = Vec::new();
         for gap in [opaque(1e-4), opaque(1e-6)] {
-            let p = solve_uniaxial(law, kernel, UniaxialInput::Reduced(1.0 - gap))?;
+            let p = solve_uniaxial(law, kernel, Stretch::Reduced(1.0 - gap))?;
             let delta = es - p.strain;
             pts.push((delta, p.ln_lambda_x));
             let tag = format!("$X = 1 - {}$", tex_num(gap));

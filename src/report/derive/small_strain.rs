@@ -10,8 +10,8 @@ use crate::analytic::small_strain::{
 };
 use crate::error::FiberError;
 use crate::law::PaperLaw;
-use crate::numeric::stress::{Kernel, tangent_stiffness};
-use crate::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
+use crate::kernel::stress::{Kernel, tangent_stiffness};
+use crate::problems::uniaxial::{Stretch, solve_uniaxial};
 use std::f64::consts::PI;
 
 pub(crate) fn render(d: &mut Doc, law: &PaperLaw, kernel: Kernel) -> Result<(), FiberError> {
@@ -157,8 +157,8 @@ $A(\pi/4) = \pi/32$, $B(\pi/4) = 3\pi/32 - 1/4$, and the equation is linear in $
 
     cross_check(d, |d| {
         let e = small_strain_probe(law);
-        let p1 = solve_uniaxial(law, kernel, UniaxialInput::Strain(e))?;
-        let p2 = solve_uniaxial(law, kernel, UniaxialInput::Strain(2.0 * e))?;
+        let p1 = solve_uniaxial(law, kernel, Stretch::Strain(e))?;
+        let p2 = solve_uniaxial(law, kernel, Stretch::Strain(2.0 * e))?;
         let rich = 2.0 * p1.nu - p2.nu;
         let aq = quad(|t: f64| (t.cos() * t.sin()).powi(2), 0.0, a0, 2);
         let bq = quad(|t: f64| t.sin().powi(4), 0.0, a0, 2);

@@ -5,9 +5,9 @@ use super::plot::{Axis, Band, Curve, Legend, Plot, Stroke};
 use super::{
     EPS_STARS, ETAS, FigureError, LINEAR_LABEL, Manifest, eps_label, eta_label, write_all,
 };
-use crate::analytic::kinematics::orientation_density;
+use crate::kinematics::orientation_density;
 use crate::analytic::small_strain::{e0_zz, nu_c};
-use crate::numeric::uniaxial::{UniaxialPoint, sweep_uniaxial};
+use crate::problems::uniaxial::{UniaxialPoint, sweep_uniaxial};
 use crate::{FiberLaw, Kernel, PaperLaw};
 use plotters::style::RGBColor;
 use std::f64::consts::FRAC_PI_2;

@@ -9,9 +9,9 @@
 //! rescaled by `eps* = 0.3`, as the paper does. Stresses use the printed (virial) kernel.
 //!
 //! ```no_run
-//! let written = fibernet::figures::render_all(std::path::Path::new("docs/figures"))?;
+//! let written = fibernet::report::figures::render_all(std::path::Path::new("docs/figures"))?;
 //! assert_eq!(written.len(), 30);
-//! # Ok::<(), fibernet::figures::FigureError>(())
+//! # Ok::<(), fibernet::report::figures::FigureError>(())
 //! ```
 
 mod cell;

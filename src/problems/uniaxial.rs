@@ -19,15 +19,17 @@ use crate::asymptotic::small_strain::ln_lateral_start;
 use crate::error::FiberError;
 use crate::law::FiberLaw;
 use crate::numeric::roots::{Tolerance, newton_in_bracket};
-use crate::numeric::stress::{Deformation, Kernel, reduced_integrals};
+use crate::kernel::stress::{Kernel, reduced_integrals};
+use crate::kinematics::{Deformation, poisson_ratio};
+use crate::observables::Observables;
 use num_dual::{Dual64, DualSVec64};
 use std::f64::consts::{FRAC_2_PI, PI};
 
 /// How the axial stretch is given.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum UniaxialInput {
-    /// `lz` itself, `1 < lz < 1 + eps*`.
-    Stretch(f64),
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub enum Stretch {
+    /// The axial stretch `lz` itself, `1 < lz < 1 + eps*`.
+    Axial(f64),
     /// The reduced stretch `X = (lz - 1)/eps*` in `(0, 1)` (needs a finite `eps*`).
     Reduced(f64),
     /// The axial strain `e1 = lz - 1 > 0`.
@@ -36,7 +38,7 @@ pub enum UniaxialInput {
 
 /// The equilibrium state at one axial stretch. Quantities that can overflow or underflow a double
 /// near the lock have their logarithm beside them; the plain value is then `inf` or `0`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct UniaxialPoint {
     /// Axial stretch `lz`.
     pub stretch: f64,
@@ -78,24 +80,24 @@ pub struct UniaxialPoint {
     pub dln_lambda_x: f64,
 }
 
-fn resolve<L: FiberLaw>(law: &L, input: UniaxialInput) -> Result<(f64, Option<f64>), FiberError> {
+fn resolve<L: FiberLaw>(law: &L, input: Stretch) -> Result<(f64, Option<f64>), FiberError> {
     let lock = law.lock_strain();
     let upper = 1.0 + lock.unwrap_or(f64::INFINITY);
     match input {
-        UniaxialInput::Reduced(x) => {
+        Stretch::Reduced(x) => {
             let es = lock.ok_or(FiberError::ReducedOutOfRange { reduced: x })?;
             if x.is_nan() || x <= 0.0 || x >= 1.0 {
                 return Err(FiberError::ReducedOutOfRange { reduced: x });
             }
             Ok((es * x, Some(x)))
         }
-        UniaxialInput::Stretch(l) => {
+        Stretch::Axial(l) => {
             if l.is_nan() || l <= 1.0 || l >= upper || l.is_infinite() {
                 return Err(FiberError::StretchOutOfRange { stretch: l, upper });
             }
             Ok((l - 1.0, lock.map(|es| (l - 1.0) / es)))
         }
-        UniaxialInput::Strain(e) => {
+        Stretch::Strain(e) => {
             if e.is_nan() || e <= 0.0 || e + 1.0 >= upper || e.is_infinite() {
                 return Err(FiberError::StretchOutOfRange {
                     stretch: 1.0 + e,
@@ -117,9 +119,9 @@ fn ln_lateral_near_lock(eps_star: f64, eta: f64, e1: f64) -> f64 {
 /// Solve one uniaxial point.
 ///
 /// ```
-/// use fibernet::{PaperLaw, Kernel, numeric::uniaxial::{solve_uniaxial, UniaxialInput}};
+/// use fibernet::{PaperLaw, Kernel, problems::uniaxial::{solve_uniaxial, Stretch}};
 /// let law = PaperLaw::new(0.05, 0.3).unwrap();
-/// let p = solve_uniaxial(&law, Kernel::Virial, UniaxialInput::Reduced(0.9)).unwrap();
+/// let p = solve_uniaxial(&law, Kernel::Virial, Stretch::Reduced(0.9)).unwrap();
 /// assert!((p.lambda_x - 0.1025).abs() < 1e-4); // SPEC §4
 /// ```
 ///
@@ -129,7 +131,7 @@ fn ln_lateral_near_lock(eps_star: f64, eta: f64, e1: f64) -> f64 {
 pub fn solve_uniaxial<L: FiberLaw>(
     law: &L,
     kernel: Kernel,
-    input: UniaxialInput,
+    input: Stretch,
 ) -> Result<UniaxialPoint, FiberError> {
     let (e1, reduced) = resolve(law, input)?;
     let start = match ln_lateral_start(law, e1)? {
@@ -237,8 +239,7 @@ fn assemble<L: FiberLaw>(
     let ln_sigma = FRAC_2_PI.ln() + ln_lz - x + i11.ln();
     let dln_sigma = 1.0 / (1.0 + e1) - dx_de + (g11_e + g11_x * dx_de) / i11;
     let sigma = ln_sigma.exp();
-    let ln_k = ln_lz - x;
-    let a0 = Deformation::from_strain_and_log_stretch(e1, x).crossover();
+    let obs = Observables::of(&Deformation::from_strain_and_log_stretch(e1, x));
     let ln_e_tangent = ln_sigma + dln_sigma.ln();
     let _ = law;
     Ok(UniaxialPoint {
@@ -247,14 +248,14 @@ fn assemble<L: FiberLaw>(
         reduced,
         lambda_x: x.exp(),
         ln_lambda_x: x,
-        k: ln_k.exp(),
-        ln_k,
-        nu: -x.exp_m1() / e1,
-        s: (0.5 * ln_k).tanh(),
-        rho: (-ln_lz - x).exp(),
-        ln_rho: -ln_lz - x,
-        fb: 1.0 - FRAC_2_PI * a0,
-        alpha0: a0,
+        k: obs.k,
+        ln_k: obs.ln_k,
+        nu: poisson_ratio(e1, x.exp_m1()),
+        s: obs.s,
+        rho: obs.rho,
+        ln_rho: obs.ln_rho,
+        fb: obs.fb,
+        alpha0: obs.alpha0,
         sigma_zz: sigma,
         ln_sigma_zz: ln_sigma,
         e_zz: (ln_sigma - e1.ln()).exp(),
@@ -327,7 +328,7 @@ pub fn sweep_uniaxial_with_progress<L: FiberLaw>(
                 solve_from(law, kernel, e1, reduced, x0)?
             }
             None => {
-                let input = UniaxialInput::Strain(e1);
+                let input = Stretch::Strain(e1);
                 solve_uniaxial(law, kernel, input)?
             }
         };

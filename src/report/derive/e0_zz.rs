@@ -5,11 +5,11 @@ use super::doc::{
     CHECK_HEAD, Doc, NUM_HEAD, check, cross_check, opaque, row, small_strain_probe, tex_num,
 };
 use crate::analytic::small_strain::{alpha0_c, cone_moduli, e0_zz, moment_a, moment_c, nu_c};
-use crate::asymptotic::eta_laws::e0_zz_near_one;
+use crate::analytic::eta_laws::e0_zz_near_one;
 use crate::error::FiberError;
 use crate::law::PaperLaw;
-use crate::numeric::stress::Kernel;
-use crate::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
+use crate::kernel::stress::Kernel;
+use crate::problems::uniaxial::{Stretch, solve_uniaxial};
 use std::f64::consts::{FRAC_2_PI, PI};
 
 pub(crate) fn render(d: &mut Doc, law: &PaperLaw, kernel: Kernel) -> Result<(), FiberError> {
@@ -105,8 +105,8 @@ the first-order law of topic `eta-laws`:",
 
     cross_check(d, |d| {
         let e = small_strain_probe(law);
-        let p1 = solve_uniaxial(law, kernel, UniaxialInput::Strain(e))?;
-        let p2 = solve_uniaxial(law, kernel, UniaxialInput::Strain(2.0 * e))?;
+        let p1 = solve_uniaxial(law, kernel, Stretch::Strain(e))?;
+        let p2 = solve_uniaxial(law, kernel, Stretch::Strain(2.0 * e))?;
         d.para(&format!(
             "The closed form against the uniaxial solver's secant modulus $E_{{zz}} = \
              \\Sigma_{{zz}}/(\\lambda_z - 1)$ (eq:Ezz) and its tangent modulus \

@@ -1,4 +1,4 @@
-//! Kinematics of a diagonal deformation `F = diag(l1, l2)` (SPEC §2; eq:alphatilde, eq:Palpha,
+//! Kinematics of a diagonal deformation (the core layer) `F = diag(l1, l2)` (SPEC §2; eq:alphatilde, eq:Palpha,
 //! eq:densityratio, eq:Q2D, eq:S2D, eq:Srho, eq:astar, eq:buckledfrac, eq:poisson, app:order).
 //!
 //! Axis 1 is the stretch axis (`z` in uniaxial stretch, the radial axis for the cell); angles are
@@ -6,7 +6,176 @@
 //! do so to keep full relative precision where stretches are close to 1 or overflow.
 
 use crate::Number;
+use crate::error::FiberError;
+use crate::law::FiberLaw;
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI};
+
+/// A diagonal deformation `F = diag(l1, l2)` carried through its strains `e_i = l_i - 1`, with
+/// `ln l2` beside them when `l2` is too small for `1 + e2` to hold its digits.
+///
+/// The strains are stored scaled, `e_i = s q_i`: ordinarily `s = 1`; with `s` a series variable
+/// about zero strain ([`Deformation::from_scaled_strains`]) the kernel returns the reduced
+/// integrals divided by `s`, which stay regular at `s = 0` (the small-stretch series of the
+/// asymptotic module use this).
+#[derive(Debug, Clone, Copy)]
+pub struct Deformation<D> {
+    pub(crate) s: D,
+    pub(crate) q1: D,
+    pub(crate) q2: D,
+    pub(crate) e1: D,
+    pub(crate) e2: D,
+    pub(crate) l2: D,
+    /// `E_i / s` with `E_i = e_i (2 + e_i) = l_i^2 - 1`.
+    pub(crate) b1: D,
+    pub(crate) b2: D,
+    pub(crate) ln_l2: Option<D>,
+}
+
+impl<D: Number> Deformation<D> {
+    /// From the principal strains `e1 = l1 - 1`, `e2 = l2 - 1` (each `> -1`).
+    pub fn from_strains(e1: D, e2: D) -> Self {
+        Self {
+            s: D::one(),
+            q1: e1,
+            q2: e2,
+            e1,
+            e2,
+            l2: e2 + 1.0,
+            b1: e1 * (e1 + 2.0),
+            b2: e2 * (e2 + 2.0),
+            ln_l2: None,
+        }
+    }
+
+    /// From scaled strains `e_i = s q_i`. The reduced integrals of such a deformation are returned
+    /// divided by `s` (and the stresses likewise), so that they are regular as `s -> 0`: with `s`
+    /// a series variable (`taylor::Taylor`) this gives the expansion about zero strain.
+    pub fn from_scaled_strains(s: D, q1: D, q2: D) -> Self {
+        let e1 = s * q1;
+        let e2 = s * q2;
+        Self {
+            s,
+            q1,
+            q2,
+            e1,
+            e2,
+            l2: e2 + 1.0,
+            b1: q1 * (e1 + 2.0),
+            b2: q2 * (e2 + 2.0),
+            ln_l2: None,
+        }
+    }
+
+    /// From the principal stretches `l1`, `l2`.
+    pub fn from_stretches(l1: D, l2: D) -> Self {
+        Self::from_strains(l1 - 1.0, l2 - 1.0)
+    }
+
+    /// From `e1 = l1 - 1` and `ln l2`: valid for any `ln l2`, including stretches far below the
+    /// smallest positive double (uniaxial stretch near the lock).
+    pub fn from_strain_and_log_stretch(e1: D, ln_l2: D) -> Self {
+        let e2 = ln_l2.exp_m1();
+        Self {
+            s: D::one(),
+            q1: e1,
+            q2: e2,
+            e1,
+            e2,
+            l2: ln_l2.exp(),
+            b1: e1 * (e1 + 2.0),
+            b2: (ln_l2 * 2.0).exp_m1(),
+            ln_l2: Some(ln_l2),
+        }
+    }
+
+    /// Strain along axis 1.
+    pub fn e1(&self) -> D {
+        self.e1
+    }
+
+    /// Strain along axis 2.
+    pub fn e2(&self) -> D {
+        self.e2
+    }
+
+    /// `ln l2`, from the stored logarithm or `ln_1p(e2)`.
+    pub fn ln_l2(&self) -> D {
+        self.ln_l2.unwrap_or_else(|| self.e2.ln_1p())
+    }
+
+    /// The crossover angle `a0` from axis 1 at which `|m| = 1` (eq:astar): `tan^2 a0 = E1/(-E2)`.
+    /// `pi/2` when every fiber is taut or the deformation is the identity, `0` when every fiber is
+    /// buckled. Assumes `l1 >= l2`.
+    pub fn crossover(&self) -> D {
+        let (q1, q2) = (self.q1.re(), self.q2.re());
+        if q1 <= 0.0 {
+            if q1 == 0.0 && q2 >= 0.0 {
+                return D::from(FRAC_PI_2);
+            }
+            return D::zero();
+        }
+        if q2 >= 0.0 {
+            return D::from(FRAC_PI_2);
+        }
+        self.b1.sqrt().atan2((-self.b2).sqrt())
+    }
+
+    /// The same deformation with the axes exchanged.
+    pub(crate) fn swapped(&self) -> Self {
+        Self {
+            s: self.s,
+            q1: self.q2,
+            q2: self.q1,
+            e1: self.e2,
+            e2: self.e1,
+            l2: self.e1 + 1.0,
+            b1: self.b2,
+            b2: self.b1,
+            ln_l2: None,
+        }
+    }
+
+    /// Finite strains, positive stretches, below the law's lock.
+    pub(crate) fn validate<L: FiberLaw>(&self, law: &L) -> Result<(), FiberError> {
+        let (e1, e2) = (self.e1.re(), self.e2.re());
+        if e1.is_nan() || e1.is_infinite() {
+            return Err(FiberError::NotFinite {
+                name: "l1",
+                value: e1 + 1.0,
+            });
+        }
+        if e2.is_nan() || e2.is_infinite() {
+            return Err(FiberError::NotFinite {
+                name: "l2",
+                value: e2 + 1.0,
+            });
+        }
+        if e1 <= -1.0 {
+            return Err(FiberError::NonPositiveStretch {
+                name: "l1",
+                value: e1 + 1.0,
+            });
+        }
+        if e2 <= -1.0 && self.ln_l2.is_none() {
+            return Err(FiberError::NonPositiveStretch {
+                name: "l2",
+                value: e2 + 1.0,
+            });
+        }
+        if let Some(es) = law.lock_strain() {
+            let emax = e1.max(e2);
+            if emax >= es {
+                return Err(FiberError::BeyondLock {
+                    stretch: 1.0 + emax,
+                    lock: 1.0 + es,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+
 
 /// Deformed angle `at` of a fiber at reference angle `a` (eq:alphatilde): `tan at = tan a / k`.
 pub fn deformed_angle(a: f64, k: f64) -> f64 {
@@ -17,7 +186,7 @@ pub fn deformed_angle(a: f64, k: f64) -> f64 {
 /// (eq:Palpha); normalized to one over that interval.
 ///
 /// ```
-/// use fibernet::analytic::kinematics::orientation_density;
+/// use fibernet::kinematics::orientation_density;
 /// let k = 2.0;
 /// approx::assert_relative_eq!(orientation_density(0.0, k), k / std::f64::consts::PI);
 /// approx::assert_relative_eq!(orientation_density(std::f64::consts::FRAC_PI_2, k), 1.0 / (std::f64::consts::PI * k));
@@ -67,7 +236,7 @@ pub fn density_ratio(l1: f64, l2: f64) -> f64 {
 /// cancellation. `pi/2` if every fiber is taut (`e2 >= 0`), `0` if every fiber is buckled
 /// (`e1 <= 0`).
 pub fn crossover_angle<D: Number>(e1: D, e2: D) -> D {
-    crate::numeric::stress::Deformation::from_strains(e1, e2).crossover()
+    Deformation::from_strains(e1, e2).crossover()
 }
 
 /// Buckled fraction `fb = 1 - 2 a0/pi` (eq:buckledfrac).

@@ -7,7 +7,7 @@ use super::{
     write_all,
 };
 use crate::analytic::far_field::exponent;
-use crate::numeric::cell::{
+use crate::problems::cell::{
     CellFields, CellLoad, CellOptions, CellSolution, Outer, solve_cell, traction_curve,
 };
 use crate::{FiberError, Kernel, PaperLaw};

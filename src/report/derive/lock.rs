@@ -5,8 +5,8 @@ use crate::analytic::lock::{alpha0_lock, fb_lock, nu_lock};
 use crate::asymptotic::near_lock::near_lock;
 use crate::error::FiberError;
 use crate::law::{FiberLaw, PaperLaw};
-use crate::numeric::stress::Kernel;
-use crate::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
+use crate::kernel::stress::Kernel;
+use crate::problems::uniaxial::{Stretch, solve_uniaxial};
 use std::f64::consts::{FRAC_2_PI, PI, SQRT_2};
 
 pub(crate) fn render(d: &mut Doc, law: &PaperLaw, kernel: Kernel) -> Result<(), FiberError> {
@@ -132,7 +132,7 @@ $\lambda_x \to 0$.",
         let mut lx_rows = Vec::new();
         for gap in [opaque(1e-4), opaque(1e-6)] {
             let x = 1.0 - gap;
-            let p = solve_uniaxial(law, kernel, UniaxialInput::Reduced(x))?;
+            let p = solve_uniaxial(law, kernel, Stretch::Reduced(x))?;
             let delta = es - p.strain;
             let lx = p.lambda_x;
             // The asymptotic lateral stretch: exp(-C delta^(-1/2) + D) (virial; negligible) or the
@@ -242,7 +242,7 @@ what holds as $\lambda_z \to \infty$ for any law: $0 < \lambda_x$ bounds $\nu$, 
         ));
         let mut rows = Vec::new();
         for e in [opaque(1.0), opaque(10.0)] {
-            let p = solve_uniaxial(law, kernel, UniaxialInput::Strain(e))?;
+            let p = solve_uniaxial(law, kernel, Stretch::Strain(e))?;
             rows.push(vec![
                 val(e),
                 val(p.lambda_x),

@@ -37,12 +37,14 @@
 use crate::Number;
 use crate::error::FiberError;
 use crate::law::FiberLaw;
+use crate::kinematics::Deformation;
 use crate::numeric::quadrature::{carlson_rd, gauss_legendre};
 use num_dual::DualSVec64;
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2};
 
 /// Which stress integrand to use (INTERFACE.md `--kernel`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Kernel {
     /// The printed virial form `T m_i m_j / |m|` (eq:stress without its extra `1/pi`): the default.
     #[default]
@@ -61,169 +63,6 @@ const N_PLAIN: usize = 24;
 /// A layer is mapped when its scale is below this fraction of the interval.
 const MAP_FRACTION: f64 = 0.25;
 
-/// A diagonal deformation `F = diag(l1, l2)` carried through its strains `e_i = l_i - 1`, with
-/// `ln l2` beside them when `l2` is too small for `1 + e2` to hold its digits.
-///
-/// The strains are stored scaled, `e_i = s q_i`: ordinarily `s = 1`; with `s` a series variable
-/// about zero strain ([`Deformation::from_scaled_strains`]) the kernel returns the reduced
-/// integrals divided by `s`, which stay regular at `s = 0` (the small-stretch series of the
-/// asymptotic module use this).
-#[derive(Debug, Clone, Copy)]
-pub struct Deformation<D> {
-    s: D,
-    q1: D,
-    q2: D,
-    e1: D,
-    e2: D,
-    l2: D,
-    /// `E_i / s` with `E_i = e_i (2 + e_i) = l_i^2 - 1`.
-    b1: D,
-    b2: D,
-    ln_l2: Option<D>,
-}
-
-impl<D: Number> Deformation<D> {
-    /// From the principal strains `e1 = l1 - 1`, `e2 = l2 - 1` (each `> -1`).
-    pub fn from_strains(e1: D, e2: D) -> Self {
-        Self {
-            s: D::one(),
-            q1: e1,
-            q2: e2,
-            e1,
-            e2,
-            l2: e2 + 1.0,
-            b1: e1 * (e1 + 2.0),
-            b2: e2 * (e2 + 2.0),
-            ln_l2: None,
-        }
-    }
-
-    /// From scaled strains `e_i = s q_i`. The reduced integrals of such a deformation are returned
-    /// divided by `s` (and the stresses likewise), so that they are regular as `s -> 0`: with `s`
-    /// a series variable (`numeric::taylor::Taylor`) this gives the expansion about zero strain.
-    pub fn from_scaled_strains(s: D, q1: D, q2: D) -> Self {
-        let e1 = s * q1;
-        let e2 = s * q2;
-        Self {
-            s,
-            q1,
-            q2,
-            e1,
-            e2,
-            l2: e2 + 1.0,
-            b1: q1 * (e1 + 2.0),
-            b2: q2 * (e2 + 2.0),
-            ln_l2: None,
-        }
-    }
-
-    /// From the principal stretches `l1`, `l2`.
-    pub fn from_stretches(l1: D, l2: D) -> Self {
-        Self::from_strains(l1 - 1.0, l2 - 1.0)
-    }
-
-    /// From `e1 = l1 - 1` and `ln l2`: valid for any `ln l2`, including stretches far below the
-    /// smallest positive double (uniaxial stretch near the lock).
-    pub fn from_strain_and_log_stretch(e1: D, ln_l2: D) -> Self {
-        let e2 = ln_l2.exp_m1();
-        Self {
-            s: D::one(),
-            q1: e1,
-            q2: e2,
-            e1,
-            e2,
-            l2: ln_l2.exp(),
-            b1: e1 * (e1 + 2.0),
-            b2: (ln_l2 * 2.0).exp_m1(),
-            ln_l2: Some(ln_l2),
-        }
-    }
-
-    /// Strain along axis 1.
-    pub fn e1(&self) -> D {
-        self.e1
-    }
-
-    /// Strain along axis 2.
-    pub fn e2(&self) -> D {
-        self.e2
-    }
-
-    /// `ln l2`, from the stored logarithm or `ln_1p(e2)`.
-    pub fn ln_l2(&self) -> D {
-        self.ln_l2.unwrap_or_else(|| self.e2.ln_1p())
-    }
-
-    /// The crossover angle `a0` from axis 1 at which `|m| = 1` (eq:astar): `tan^2 a0 = E1/(-E2)`.
-    /// `pi/2` when every fiber is taut or the deformation is the identity, `0` when every fiber is
-    /// buckled. Assumes `l1 >= l2`.
-    pub fn crossover(&self) -> D {
-        let (q1, q2) = (self.q1.re(), self.q2.re());
-        if q1 <= 0.0 {
-            if q1 == 0.0 && q2 >= 0.0 {
-                return D::from(FRAC_PI_2);
-            }
-            return D::zero();
-        }
-        if q2 >= 0.0 {
-            return D::from(FRAC_PI_2);
-        }
-        self.b1.sqrt().atan2((-self.b2).sqrt())
-    }
-
-    fn swapped(&self) -> Self {
-        Self {
-            s: self.s,
-            q1: self.q2,
-            q2: self.q1,
-            e1: self.e2,
-            e2: self.e1,
-            l2: self.e1 + 1.0,
-            b1: self.b2,
-            b2: self.b1,
-            ln_l2: None,
-        }
-    }
-
-    fn validate<L: FiberLaw>(&self, law: &L) -> Result<(), FiberError> {
-        let (e1, e2) = (self.e1.re(), self.e2.re());
-        if e1.is_nan() || e1.is_infinite() {
-            return Err(FiberError::NotFinite {
-                name: "l1",
-                value: e1 + 1.0,
-            });
-        }
-        if e2.is_nan() || e2.is_infinite() {
-            return Err(FiberError::NotFinite {
-                name: "l2",
-                value: e2 + 1.0,
-            });
-        }
-        if e1 <= -1.0 {
-            return Err(FiberError::NonPositiveStretch {
-                name: "l1",
-                value: e1 + 1.0,
-            });
-        }
-        if e2 <= -1.0 && self.ln_l2.is_none() {
-            return Err(FiberError::NonPositiveStretch {
-                name: "l2",
-                value: e2 + 1.0,
-            });
-        }
-        if let Some(es) = law.lock_strain() {
-            let emax = e1.max(e2);
-            if emax >= es {
-                return Err(FiberError::BeyondLock {
-                    stretch: 1.0 + emax,
-                    lock: 1.0 + es,
-                });
-            }
-        }
-        Ok(())
-    }
-}
-
 /// The reduced integrals `I_11`, `I_22` of a deformation (module docs).
 #[derive(Debug, Clone, Copy)]
 pub struct ReducedIntegrals<D> {
@@ -234,7 +73,7 @@ pub struct ReducedIntegrals<D> {
 }
 
 /// The principal stresses `Sigma_11`, `Sigma_22` (normalized by `rho0 c0`).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize)]
 pub struct Stress<D> {
     /// `Sigma_11`.
     pub s11: D,
@@ -267,7 +106,7 @@ pub fn reduced_integrals<L: FiberLaw, D: Number>(
 /// The stress `Sigma_11`, `Sigma_22` of `F = diag(l1, l2)` (SPEC §3).
 ///
 /// ```
-/// use fibernet::{PaperLaw, numeric::stress::{stress, Deformation, Kernel}};
+/// use fibernet::{PaperLaw, Deformation, kernel::stress::{stress, Kernel}};
 /// // Material-linear small strain: Sigma = C : eps with C_1111 = 3/8, C_1122 = 1/8 (eq:Ctensor).
 /// let law = PaperLaw::material_linear();
 /// let s = stress(&law, Kernel::Virial, &Deformation::from_strains(1e-8, 0.0)).unwrap();
@@ -472,7 +311,7 @@ fn taut_side<L: FiberLaw, D: Number>(
         let m = mm.sqrt();
         let phi = bb / (m + 1.0); // e/s
         let gap = gap0.map(|g0| g0 + diff * def.s * s2 / (l1 + m));
-        let t = law.taut_tension_scaled(def.s, phi, gap);
+        let t = phi * law.taut_ratio(def.s * phi, gap);
         let f = match kernel {
             Kernel::Virial => t / m,
             Kernel::Unit => t / mm,
@@ -514,7 +353,8 @@ fn buckled_side<L: FiberLaw, D: Number>(
         let bb = def.b1 * c2 + def.b2 * s2;
         let mm = bb * def.s + 1.0;
         let m = mm.sqrt();
-        let t = law.buckled_tension_scaled(def.s, bb / (m + 1.0));
+        let phi = bb / (m + 1.0);
+        let t = phi * law.buckled_ratio(def.s * phi);
         let f = match kernel {
             Kernel::Virial => t / m,
             Kernel::Unit => t / mm,

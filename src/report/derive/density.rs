@@ -4,12 +4,12 @@ use super::doc::{
     CHECK_HEAD, Doc, NUM_HEAD, check, cross_check, quad, row, sample_point, small_strain_probe,
     tex_num,
 };
-use crate::analytic::kinematics::{density_ratio, order_parameter, orientation_density};
+use crate::kinematics::{density_ratio, order_parameter, orientation_density};
 use crate::analytic::small_strain::{nu_c, rho_slope};
 use crate::error::FiberError;
 use crate::law::PaperLaw;
-use crate::numeric::stress::Kernel;
-use crate::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
+use crate::kernel::stress::Kernel;
+use crate::problems::uniaxial::{Stretch, solve_uniaxial};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 pub(crate) fn render(d: &mut Doc, law: &PaperLaw, kernel: Kernel) -> Result<(), FiberError> {
@@ -128,10 +128,10 @@ strains $e$ and $2e$, and its Richardson extrapolation $2s(e) - s(2e)$.",
             );
         let exact = density_ratio(l1, l2);
         let e = small_strain_probe(law);
-        let pe = solve_uniaxial(law, kernel, UniaxialInput::Strain(e))?;
-        let p2 = solve_uniaxial(law, kernel, UniaxialInput::Strain(2.0 * e))?;
+        let pe = solve_uniaxial(law, kernel, Stretch::Strain(e))?;
+        let p2 = solve_uniaxial(law, kernel, Stretch::Strain(2.0 * e))?;
         // rho - 1 = -(e1 + e2 + e1 e2)/(l1 l2), without cancellation.
-        let excess = |q: &crate::numeric::uniaxial::UniaxialPoint| {
+        let excess = |q: &crate::problems::uniaxial::UniaxialPoint| {
             let e2 = q.ln_lambda_x.exp_m1();
             -(q.strain + e2 + q.strain * e2) / (q.stretch * q.lambda_x)
         };

@@ -6,8 +6,8 @@ use crate::analytic::small_strain::{e0_zz, nu_c};
 use crate::asymptotic::series::small_stretch_series;
 use crate::error::FiberError;
 use crate::law::PaperLaw;
-use crate::numeric::stress::Kernel;
-use crate::numeric::uniaxial::{UniaxialInput, solve_uniaxial};
+use crate::kernel::stress::Kernel;
+use crate::problems::uniaxial::{Stretch, solve_uniaxial};
 
 const ORDER: usize = 6;
 
@@ -123,7 +123,7 @@ rounding; at the larger strains the truncation shows and should match the predic
         );
         let mut rows = Vec::new();
         for &e in &strains {
-            let p = solve_uniaxial(law, kernel, UniaxialInput::Strain(e))?;
+            let p = solve_uniaxial(law, kernel, Stretch::Strain(e))?;
             let sum = horner(&s.nu, e);
             let tail = s8.nu[7] * e.powi(7) + s8.nu[8] * e.powi(8);
             let mut c = check(&format!(r"$\nu$ at $e = {}$", tex_num(e)), sum, p.nu, "");

@@ -1,0 +1,279 @@
+//! The façade: one [`Model`] (a fiber law and a stress kernel) with every problem of the model as
+//! a method, returning solutions that know their model.
+//!
+//! ```
+//! use fibernet::{CellLoad, CellOptions, Model, Outer, PaperLaw, Stretch, SweepOptions};
+//! let model = Model::new(PaperLaw::new(0.05, 0.3)?)?;
+//! let point = model.uniaxial(Stretch::Reduced(0.5))?;
+//! let sweep = model.sweep(&SweepOptions { points: 20, ..Default::default() })?;
+//! let limits = model.limits()?;
+//! assert!((sweep[0].nu - limits.nu_c).abs() < 1e-2 && point.nu > 0.0);
+//! let cell = model.cell(CellLoad::Contraction(0.3), Outer::Infinite, &CellOptions::default())?;
+//! let fields = cell.fields_at(&[1.0, 10.0])?; // no law passed again
+//! assert_eq!(fields.k[0], cell.k_c());
+//! # Ok::<(), fibernet::FiberError>(())
+//! ```
+
+use crate::analytic::limits::{Limits, limits};
+use crate::asymptotic::far_field::{FarFieldCurve, far_field_curve};
+use crate::asymptotic::near_lock::{NearLock, near_lock};
+use crate::asymptotic::series::{SmallStretchSeries, small_stretch_series};
+use crate::error::{FiberError, not_nan};
+use crate::kernel::stress::{Stress, stress};
+use crate::kernel::Kernel;
+use crate::kinematics::Deformation;
+use crate::law::{FiberLaw, Law, check_law};
+use crate::problems::cell::{CellFields, CellSolution, solve_cell, traction_curve};
+use crate::problems::uniaxial::{UniaxialPoint, solve_uniaxial, sweep_uniaxial_with_progress};
+use serde::Serialize;
+
+pub use crate::problems::cell::{CellLoad, CellOptions, Outer};
+pub use crate::problems::uniaxial::Stretch;
+
+/// A fiber law and a stress kernel: the whole model of one network.
+///
+/// `L` is any [`FiberLaw`]; the default, [`Law`], is the run-time choice among the provided laws.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Model<L = Law> {
+    law: L,
+    kernel: Kernel,
+}
+
+/// Options of a uniaxial sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SweepOptions {
+    /// Number of points (at least 1).
+    pub points: usize,
+    /// Largest axial strain `lz - 1` of the sweep; `None` for `eps*` (to the lock; required for
+    /// a law without a lock).
+    pub max_strain: Option<f64>,
+}
+
+impl Default for SweepOptions {
+    fn default() -> Self {
+        Self {
+            points: 100,
+            max_strain: None,
+        }
+    }
+}
+
+/// A solved cell problem together with its model, so that fields can be sampled at any radii
+/// without passing the law again. Dereferences to [`CellSolution`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Cell<L = Law> {
+    #[serde(skip)]
+    model: Model<L>,
+    #[serde(flatten)]
+    solution: CellSolution,
+}
+
+impl<L: FiberLaw> Cell<L> {
+    /// The fields at the given radii `R/Rc` (see [`CellSolution::fields_at`]).
+    ///
+    /// # Errors
+    /// [`FiberError::OutOfRange`] for a radius outside the solved domain.
+    pub fn fields_at(&self, radii: &[f64]) -> Result<CellFields, FiberError> {
+        self.solution
+            .fields_at(&self.model.law, self.model.kernel, radii)
+    }
+
+    /// The model it was solved with.
+    pub fn model(&self) -> &Model<L> {
+        &self.model
+    }
+
+    /// The solution without its model.
+    pub fn into_solution(self) -> CellSolution {
+        self.solution
+    }
+}
+
+impl<L> std::ops::Deref for Cell<L> {
+    type Target = CellSolution;
+    fn deref(&self) -> &CellSolution {
+        &self.solution
+    }
+}
+
+impl<L: FiberLaw + Clone> Model<L> {
+    /// A model of `law` with the default (virial) kernel. The law is checked once here
+    /// ([`check_law`]).
+    ///
+    /// # Errors
+    /// [`FiberError::InvalidLaw`] for a law that fails the check.
+    pub fn new(law: impl Into<L>) -> Result<Self, FiberError> {
+        let law = law.into();
+        check_law(&law)?;
+        Ok(Self {
+            law,
+            kernel: Kernel::Virial,
+        })
+    }
+
+    /// The same model with another stress kernel.
+    #[must_use]
+    pub fn with_kernel(self, kernel: Kernel) -> Self {
+        Self { kernel, ..self }
+    }
+
+    /// The fiber law.
+    pub fn law(&self) -> &L {
+        &self.law
+    }
+
+    /// The stress kernel.
+    pub fn kernel(&self) -> Kernel {
+        self.kernel
+    }
+
+    /// The stress of `F = diag(l1, l2)`.
+    ///
+    /// # Errors
+    /// As [`crate::kernel::stress::stress`].
+    pub fn stress(&self, l1: f64, l2: f64) -> Result<Stress<f64>, FiberError> {
+        let s = stress(&self.law, self.kernel, &Deformation::from_stretches(l1, l2))?;
+        not_nan(s.s11 + s.s22, "the stress")?;
+        Ok(s)
+    }
+
+    /// Uniaxial stretch with traction-free sides at one axial stretch.
+    ///
+    /// # Errors
+    /// As [`crate::problems::uniaxial::solve_uniaxial`]; [`FiberError::NotANumber`] if a NaN
+    /// reaches the result.
+    pub fn uniaxial(&self, stretch: Stretch) -> Result<UniaxialPoint, FiberError> {
+        check_point(solve_uniaxial(&self.law, self.kernel, stretch)?)
+    }
+
+    /// A uniaxial sweep from small stretch to `max_strain` (or the lock).
+    ///
+    /// # Errors
+    /// As [`Model::sweep_with_progress`].
+    pub fn sweep(&self, opts: &SweepOptions) -> Result<Vec<UniaxialPoint>, FiberError> {
+        self.sweep_with_progress(opts, |_, _| {})
+    }
+
+    /// [`Model::sweep`], calling `progress(done, total)` after each point.
+    ///
+    /// # Errors
+    /// [`FiberError::OutOfRange`] for no points, or no `max_strain` for a law without a lock;
+    /// errors of the point solves are passed on.
+    pub fn sweep_with_progress(
+        &self,
+        opts: &SweepOptions,
+        progress: impl FnMut(usize, usize),
+    ) -> Result<Vec<UniaxialPoint>, FiberError> {
+        let scale = match (opts.max_strain, self.law.lock_strain()) {
+            (Some(s), _) => s,
+            (None, Some(es)) => es,
+            (None, None) => {
+                return Err(FiberError::OutOfRange {
+                    name: "max_strain",
+                    range: "(0, inf) (required for a law without a lock)",
+                    value: f64::NAN,
+                });
+            }
+        };
+        let pts =
+            sweep_uniaxial_with_progress(&self.law, self.kernel, opts.points, scale, progress)?;
+        pts.into_iter().map(check_point).collect()
+    }
+
+    /// The contracting cell.
+    ///
+    /// # Errors
+    /// As [`crate::problems::cell::solve_cell`].
+    pub fn cell(
+        &self,
+        load: CellLoad,
+        outer: Outer,
+        opts: &CellOptions,
+    ) -> Result<Cell<L>, FiberError> {
+        let solution = check_cell(solve_cell(&self.law, self.kernel, load, outer, opts)?)?;
+        Ok(Cell {
+            model: self.clone(),
+            solution,
+        })
+    }
+
+    /// The traction–contraction curve of the infinite sheet (one integration).
+    ///
+    /// # Errors
+    /// As [`crate::problems::cell::traction_curve`].
+    pub fn traction_curve(
+        &self,
+        contractions: &[f64],
+        opts: &CellOptions,
+    ) -> Result<Vec<Cell<L>>, FiberError> {
+        traction_curve(&self.law, self.kernel, contractions, opts)?
+            .into_iter()
+            .map(|s| {
+                Ok(Cell {
+                    model: self.clone(),
+                    solution: check_cell(s)?,
+                })
+            })
+            .collect()
+    }
+
+    /// Every closed-form limit (small strain, far field, lock).
+    ///
+    /// # Errors
+    /// As [`crate::analytic::limits::limits`].
+    pub fn limits(&self) -> Result<Limits, FiberError> {
+        let l = limits(&self.law)?;
+        not_nan(l.nu_c + l.e0_zz + l.n, "the limits")?;
+        Ok(l)
+    }
+
+    /// The small-stretch series to `order`.
+    ///
+    /// # Errors
+    /// As [`crate::asymptotic::series::small_stretch_series`].
+    pub fn series(&self, order: usize) -> Result<SmallStretchSeries, FiberError> {
+        let s = small_stretch_series(&self.law, self.kernel, order)?;
+        for v in [&s.nu, &s.lambda_x, &s.rho, &s.e_zz] {
+            not_nan(v.iter().sum(), "the small-stretch series")?;
+        }
+        Ok(s)
+    }
+
+    /// The far-field invariant curve of the cell (`n`, `h`).
+    ///
+    /// # Errors
+    /// As [`crate::asymptotic::far_field::far_field_curve`].
+    pub fn far_field(&self) -> Result<FarFieldCurve, FiberError> {
+        let f = far_field_curve(&self.law, self.kernel)?;
+        not_nan(f.n, "the far-field exponent n")?;
+        not_nan(f.h, "the far-field curvature h")?;
+        Ok(f)
+    }
+
+    /// The near-lock law of uniaxial stretch.
+    ///
+    /// # Errors
+    /// As [`crate::asymptotic::near_lock::near_lock`].
+    pub fn near_lock(&self) -> Result<NearLock, FiberError> {
+        let n = near_lock(&self.law)?;
+        not_nan(n.c + n.d, "the near-lock law")?;
+        Ok(n)
+    }
+}
+
+fn check_point(p: UniaxialPoint) -> Result<UniaxialPoint, FiberError> {
+    not_nan(p.ln_lambda_x, "the lateral stretch")?;
+    not_nan(p.ln_sigma_zz, "the axial stress")?;
+    not_nan(p.nu, "the Poisson ratio")?;
+    not_nan(p.fb, "the buckled fraction")?;
+    not_nan(p.dln_lambda_x, "the path tangent")?;
+    Ok(p)
+}
+
+fn check_cell(s: CellSolution) -> Result<CellSolution, FiberError> {
+    let b = &s.boundary;
+    not_nan(b.er + b.ep, "the cell boundary strains")?;
+    not_nan(b.sigma_rr + b.sigma_pp, "the cell boundary stresses")?;
+    not_nan(s.fields.u.iter().sum(), "the cell fields")?;
+    Ok(s)
+}

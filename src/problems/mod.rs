@@ -1,0 +1,7 @@
+//! The boundary-value problems of the model, solved to full precision.
+//!
+//! * [`uniaxial`]: stretch with traction-free sides (one point, sweeps to the lock).
+//! * [`cell`]: a contracting cell in an infinite sheet or a bounded disc.
+
+pub mod cell;
+pub mod uniaxial;
