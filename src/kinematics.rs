@@ -264,7 +264,6 @@ mod tests {
     fn orientation_density_is_normalized_and_transports() {
         // int P(at) dat over (-pi/2, pi/2] = 1, and P(at) dat = da/pi (eq:Palphatilde).
         let k = 3.7;
-        let rule = crate::numeric::quadrature::gauss_legendre(64);
         // Integrate in the reference angle: P(at(a)) dat/da = 1/pi.
         let h = 1e-6;
         for &a in &[0.1, 0.7, 1.3] {
@@ -275,11 +274,12 @@ mod tests {
                 max_relative = 1e-8
             );
         }
-        // Normalization: 2 int_0^{pi/2} P(at) dat = 1 (P is even).
-        let half = FRAC_PI_2 * 0.5;
-        let s: f64 = rule
-            .iter()
-            .map(|&(x, w)| 2.0 * half * w * orientation_density(half * (1.0 + x), 1.3))
+        // Normalization over one period: the midpoint rule is spectrally accurate for a smooth
+        // periodic integrand.
+        let n = 400;
+        let h = PI / n as f64;
+        let s: f64 = (0..n)
+            .map(|i| h * orientation_density(-FRAC_PI_2 + h * (i as f64 + 0.5), 1.3))
             .sum();
         assert_relative_eq!(s, 1.0, max_relative = 1e-12);
     }

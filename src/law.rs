@@ -21,7 +21,7 @@ pub struct Lock {
     /// The limiting strain `eps*`.
     pub strain: f64,
     /// The strength `R` of the double pole (it sets the near-lock law of uniaxial stretch,
-    /// [`crate::asymptotic::near_lock`]).
+    /// the near-lock law in `asymptotic::near_lock`).
     pub residue: f64,
 }
 

@@ -10,7 +10,7 @@
 //! assert!((sweep[0].nu - limits.nu_c).abs() < 1e-2 && point.nu > 0.0);
 //! let cell = model.cell(CellLoad::Contraction(0.3), Outer::Infinite, &CellOptions::default())?;
 //! let fields = cell.fields_at(&[1.0, 10.0])?; // no law passed again
-//! assert_eq!(fields.k[0], cell.k_c());
+//! approx::assert_relative_eq!(fields.k[0], cell.k_c(), max_relative = 1e-12);
 //! # Ok::<(), fibernet::FiberError>(())
 //! ```
 
@@ -102,8 +102,7 @@ impl<L: FiberLaw + Clone> Model<L> {
     ///
     /// # Errors
     /// [`FiberError::InvalidLaw`] for a law that fails the check.
-    pub fn new(law: impl Into<L>) -> Result<Self, FiberError> {
-        let law = law.into();
+    pub fn new(law: L) -> Result<Self, FiberError> {
         check_law(&law)?;
         Ok(Self {
             law,

@@ -62,6 +62,19 @@ impl Observables {
     }
 }
 
+/// Serializes a value that may leave the range of a double as `null` when it is not a normal
+/// finite number (its logarithm is always serialized beside it). For `serialize_with`.
+///
+/// # Errors
+/// The serializer's.
+pub fn serialize_logged<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+    if v.is_finite() && v.abs() >= f64::MIN_POSITIVE {
+        s.serialize_f64(*v)
+    } else {
+        s.serialize_none()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

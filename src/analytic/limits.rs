@@ -7,6 +7,11 @@ use crate::law::FiberLaw;
 /// The closed-form and asymptotic limits of a law (`fibernet limits`).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Limits {
+    /// The buckling ratio `eta = c(0-)/c(0+)` of the law.
+    pub eta: f64,
+    /// The lock strain `eps*`, with a lock.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub eps_star: Option<f64>,
     /// Small-strain Poisson ratio `nu_c` (eq:nu0_transcendental).
     pub nu_c: f64,
     /// Small-strain crossover angle, `nu_c = cot^2 alpha0_c`.
@@ -24,8 +29,10 @@ pub struct Limits {
     /// Far-field buckled fraction.
     pub fb_far: f64,
     /// `1/eps*` (eq:nuinf), with a finite `eps*`.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub nu_lock: Option<f64>,
     /// Buckled fraction at the lock, with a finite `eps*`.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub fb_lock: Option<f64>,
 }
 
@@ -49,6 +56,8 @@ pub fn limits<L: FiberLaw>(law: &L) -> Result<Limits, FiberError> {
     let es = law.lock_strain().unwrap_or(f64::INFINITY);
     let finite = es.is_finite();
     Ok(Limits {
+        eta,
+        eps_star: law.lock_strain(),
         nu_c,
         alpha0_c,
         // E0_zz is linear in the stiffnesses: c(0+) times its value at c(0+) = 1.

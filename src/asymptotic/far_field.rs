@@ -2,7 +2,7 @@
 //! appendix "Far-Field Decay").
 //!
 //! The solutions of eq:cell_ode that decay at infinity lie on one invariant curve of the
-//! autonomous system of [`crate::problems::cell`]. Written as a graph over the hoop strain
+//! autonomous system of the cell problem (`problems::cell`). Written as a graph over the hoop strain
 //! `eps = -ep = |u|/R`,
 //!
 //! ```text

@@ -3,10 +3,8 @@
 mod output;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use fibernet::analytic::limits::limits;
-use fibernet::problems::uniaxial::{Stretch, solve_uniaxial};
-use fibernet::{FiberError, Kernel, PaperLaw};
-use output::{Format, Record};
+use fibernet::{FiberError, Kernel, Law, Model, PaperLaw, Stretch, SweepOptions};
+use output::Format;
 
 /// Affine statistical fiber-network model: limits, uniaxial stretch, contracting cell.
 #[derive(Parser, Debug)]
@@ -209,13 +207,76 @@ fn parse_positive(s: &str) -> Result<f64, String> {
 /// A one-line error for the user.
 struct UserError(String);
 
+/// A number as `%.6g` would print it (errors name values, not 300-digit decimals).
+fn g6(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let e = x.abs().log10().floor() as i32;
+    if (-4..6).contains(&e) {
+        let decimals = (5 - e).max(0) as usize;
+        let t = format!("{x:.decimals$}");
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t
+        }
+    } else {
+        let t = format!("{x:.5e}");
+        let (m, ex) = t.split_once('e').unwrap_or((&t, "0"));
+        let m = if m.contains('.') {
+            m.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            m
+        };
+        format!("{m}e{ex}")
+    }
+}
+
+/// The command-line flag of a library parameter name.
+fn flag(name: &str) -> String {
+    match name {
+        "strain scale" => "--max-strain".into(),
+        "max_strain" => "--max-strain".into(),
+        n => format!("--{}", n.replace('_', "-")),
+    }
+}
+
 impl From<FiberError> for UserError {
     fn from(e: FiberError) -> Self {
-        UserError(e.to_string())
+        UserError(match e {
+            FiberError::EtaOutOfRange { eta } => format!("--eta must be in (0, 1], got {}", g6(eta)),
+            FiberError::EpsStarOutOfRange { eps_star } => {
+                format!("--eps-star must be > 0 (or inf), got {}", g6(eps_star))
+            }
+            FiberError::ReducedOutOfRange { reduced } => format!(
+                "--reduced must be in (0, 1) and needs a finite --eps-star, got {}",
+                g6(reduced)
+            ),
+            FiberError::StretchOutOfRange { stretch, upper } => format!(
+                "--stretch must be in (1, {}), got {}",
+                g6(upper),
+                g6(stretch)
+            ),
+            FiberError::OutOfRange { name, range, value } => {
+                format!("{} must be in {range}, got {}", flag(name), g6(value))
+            }
+            FiberError::BeyondLock { stretch, lock } => format!(
+                "a fiber reaches its lock: stretch {} at or beyond 1 + eps* = {}",
+                g6(stretch),
+                g6(lock)
+            ),
+            other => other.to_string(),
+        })
     }
 }
 
 impl LawArgs {
+    /// The model these flags describe.
+    fn model(&self) -> Result<Model, UserError> {
+        Ok(Model::new(Law::Paper(self.law()?))?.with_kernel(self.kernel()))
+    }
+
     fn law(&self) -> Result<PaperLaw, UserError> {
         match self.law {
             LawName::Linear => {
@@ -287,28 +348,12 @@ pub fn run() -> i32 {
 fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
     match cli.command {
         Command::Limits { law, json } => {
-            let l = law.law()?;
-            let lim = limits(&l)?;
-            let mut r = Record::new();
-            r.num("eta", l.eta());
-            if l.eps_star().is_finite() {
-                r.num("eps_star", l.eps_star());
-            }
-            r.num("nu_c", lim.nu_c);
-            r.num("alpha0_c", lim.alpha0_c);
-            r.num("e0_zz", lim.e0_zz);
-            r.num("fb_small", lim.fb_small);
-            r.num("rho_slope", lim.rho_slope);
-            r.num("n", lim.n);
-            r.num("alpha0_far", lim.alpha0_far);
-            r.num("fb_far", lim.fb_far);
-            if let Some(v) = lim.nu_lock {
-                r.num("nu_lock", v);
-            }
-            if let Some(v) = lim.fb_lock {
-                r.num("fb_lock", v);
-            }
-            out.push_str(&if json { r.to_json() } else { r.to_table() });
+            let lim = law.model()?.limits()?;
+            out.push_str(&if json {
+                output::json(&lim)
+            } else {
+                output::render_one(&lim, Format::Table)
+            });
             Ok(())
         }
         Command::Uniaxial(args) => uniaxial(args, out),
@@ -342,12 +387,7 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
             Ok(())
         }
         Command::Series { law, order, json } => {
-            let l = law.law()?;
-            let s = fibernet::asymptotic::series::small_stretch_series(
-                &l,
-                law.kernel(),
-                order as usize,
-            )?;
+            let s = law.model()?.series(order as usize)?;
             out.push_str(&output::render_series(&s, json));
             Ok(())
         }
@@ -363,9 +403,8 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
 }
 
 fn cell(args: CellArgs, out: &mut String) -> Result<(), UserError> {
-    use fibernet::problems::cell::{CellLoad, CellOptions, Outer, solve_cell, traction_curve};
-    let law = args.law.law()?;
-    let kernel = args.law.kernel();
+    use fibernet::{CellLoad, CellOptions, Outer};
+    let model = args.law.model()?;
     let format = if args.json {
         Format::Json
     } else {
@@ -405,9 +444,12 @@ fn cell(args: CellArgs, out: &mut String) -> Result<(), UserError> {
         let us: Vec<f64> = (1..=m)
             .map(|i| args.max_contraction * i as f64 / m as f64)
             .collect();
-        let sols = traction_curve(&law, kernel, &us, &opts)?;
-        let recs: Vec<Record> = sols.iter().map(output::cell_boundary_record).collect();
-        out.push_str(&output::render_many(&recs, format, "points"));
+        let sols: Vec<_> = model
+            .traction_curve(&us, &opts)?
+            .into_iter()
+            .map(|c| c.into_solution())
+            .collect();
+        out.push_str(&output::render_list(&sols, format, "points", |_| true));
         return Ok(());
     }
     let load = match (args.contraction, args.traction) {
@@ -415,14 +457,14 @@ fn cell(args: CellArgs, out: &mut String) -> Result<(), UserError> {
         (None, Some(t)) => CellLoad::Traction(t),
         _ => unreachable!("clap requires one of --contraction, --traction, --curve"),
     };
-    let sol = solve_cell(&law, kernel, load, outer, &opts)?;
-    out.push_str(&output::render_cell(&sol, format));
+    let sol = model.cell(load, outer, &opts)?;
+    out.push_str(&output::render_cell(&*sol, format));
     Ok(())
 }
 
 fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
     let law = args.law.law()?;
-    let kernel = args.law.kernel();
+    let model = args.law.model()?;
     let format = if args.json {
         Format::Json
     } else {
@@ -460,11 +502,12 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
         // Progress on stderr for long sweeps, only when a person is watching.
         let show = n >= 50_000 && std::io::IsTerminal::is_terminal(&std::io::stderr());
         let mut last = 0;
-        let pts = fibernet::problems::uniaxial::sweep_uniaxial_with_progress(
-            &law,
-            kernel,
-            n as usize,
-            scale,
+        let opts = SweepOptions {
+            points: n as usize,
+            max_strain: Some(scale),
+        };
+        let pts = model.sweep_with_progress(
+            &opts,
             |done, total| {
                 let pct = 100 * done / total;
                 if show && pct >= last + 5 {
@@ -476,8 +519,12 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
                 }
             },
         )?;
-        let recs: Vec<Record> = pts.iter().map(output::uniaxial_record).collect();
-        out.push_str(&output::render_many(&recs, format, "points"));
+        out.push_str(&output::render_list(
+            &pts,
+            format,
+            "points",
+            output::uniaxial_table_column,
+        ));
         return Ok(());
     }
     let input = match (args.stretch, args.reduced) {
@@ -485,8 +532,7 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
         (None, Some(x)) => Stretch::Reduced(x),
         _ => unreachable!("clap requires one of --stretch, --reduced, --sweep"),
     };
-    let p = solve_uniaxial(&law, kernel, input)?;
-    let rec = output::uniaxial_record(&p);
-    out.push_str(&output::render_one(&rec, format));
+    let p = model.uniaxial(input)?;
+    out.push_str(&output::render_one(&p, format));
     Ok(())
 }

@@ -22,7 +22,9 @@ use crate::numeric::roots::{Tolerance, newton_in_bracket};
 use crate::kernel::stress::{Kernel, reduced_integrals};
 use crate::kinematics::{Deformation, poisson_ratio};
 use crate::observables::Observables;
+use crate::observables::serialize_logged;
 use num_dual::{Dual64, DualSVec64};
+use serde::Serialize;
 use std::f64::consts::{FRAC_2_PI, PI};
 
 /// How the axial stretch is given.
@@ -37,20 +39,21 @@ pub enum Stretch {
 }
 
 /// The equilibrium state at one axial stretch. Quantities that can overflow or underflow a double
-/// near the lock have their logarithm beside them; the plain value is then `inf` or `0`.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+/// near the lock have their logarithm beside them; the plain value is then `inf` or `0` (and
+/// `null` when serialized).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct UniaxialPoint {
     /// Axial stretch `lz`.
     pub stretch: f64,
-    /// Axial strain `lz - 1`, carried exactly.
-    pub strain: f64,
-    /// Reduced stretch `(lz - 1)/eps*` (NaN-free: `None` without a lock).
+    /// Reduced stretch `(lz - 1)/eps*` (`None` without a lock).
     pub reduced: Option<f64>,
     /// Lateral stretch `lx` (`0` where it underflows).
+    #[serde(serialize_with = "serialize_logged")]
     pub lambda_x: f64,
     /// `ln lx`.
     pub ln_lambda_x: f64,
     /// Anisotropy `k = lz/lx` (`inf` where it overflows).
+    #[serde(serialize_with = "serialize_logged")]
     pub k: f64,
     /// `ln k`.
     pub ln_k: f64,
@@ -59,6 +62,7 @@ pub struct UniaxialPoint {
     /// Nematic order `S = (k-1)/(k+1)` (eq:S2D).
     pub s: f64,
     /// Density ratio `rho/rho0 = 1/(lz lx)` (eq:densityratio; `inf` where it overflows).
+    #[serde(serialize_with = "serialize_logged")]
     pub rho: f64,
     /// `ln(rho/rho0)`.
     pub ln_rho: f64,
@@ -67,15 +71,22 @@ pub struct UniaxialPoint {
     /// Crossover angle `a0` (eq:astar).
     pub alpha0: f64,
     /// Axial stress `Sigma_zz` (`inf` where it overflows).
+    #[serde(serialize_with = "serialize_logged")]
     pub sigma_zz: f64,
     /// `ln Sigma_zz`.
     pub ln_sigma_zz: f64,
     /// Secant modulus `E_zz = Sigma_zz/(lz - 1)` (eq:Ezz).
+    #[serde(serialize_with = "serialize_logged")]
     pub e_zz: f64,
+    /// `ln E_zz`.
+    pub ln_e_zz: f64,
     /// Tangent modulus `dSigma_zz/dlz` along the equilibrium path.
+    #[serde(serialize_with = "serialize_logged")]
     pub e_tangent: f64,
     /// `ln(dSigma_zz/dlz)`.
     pub ln_e_tangent: f64,
+    /// Axial strain `lz - 1`, carried exactly.
+    pub strain: f64,
     /// Path derivative `d ln lx / d lz` (the continuation predictor).
     pub dln_lambda_x: f64,
 }
@@ -259,6 +270,7 @@ fn assemble<L: FiberLaw>(
         sigma_zz: sigma,
         ln_sigma_zz: ln_sigma,
         e_zz: (ln_sigma - e1.ln()).exp(),
+        ln_e_zz: ln_sigma - e1.ln(),
         e_tangent: sigma * dln_sigma,
         ln_e_tangent,
         dln_lambda_x: dx_de,

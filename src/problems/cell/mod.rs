@@ -148,7 +148,7 @@ impl CellPoint {
 }
 
 /// A solved cell problem.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct CellSolution {
     /// Far-field exponent `n(eta)` (infinite sheet only).
     pub n: Option<f64>,
@@ -162,8 +162,50 @@ pub struct CellSolution {
     pub amplitude: Option<f64>,
     /// Field samples (empty unless requested).
     pub fields: CellFields,
-    #[serde(skip)]
     track: Track,
+}
+
+/// The serialized form of a [`CellSolution`]: the boundary values under their names, then the
+/// fields.
+#[derive(Serialize)]
+struct CellSolutionSer<'a> {
+    n: Option<f64>,
+    lambda_r_c: f64,
+    lambda_phi_c: f64,
+    k_c: f64,
+    s_c: f64,
+    rho_c: f64,
+    fb_c: f64,
+    traction: f64,
+    contraction: f64,
+    amplitude: Option<f64>,
+    fields: &'a CellFields,
+}
+
+impl Serialize for CellSolution {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        CellSolutionSer {
+            n: self.n,
+            lambda_r_c: self.lambda_r_c(),
+            lambda_phi_c: self.lambda_phi_c(),
+            k_c: self.k_c(),
+            s_c: self.s_c(),
+            rho_c: self.rho_c(),
+            fb_c: self.fb_c(),
+            traction: self.traction,
+            contraction: self.contraction,
+            amplitude: self.amplitude,
+            fields: &self.fields,
+        }
+        .serialize(s)
+    }
+}
+
+impl CellFields {
+    /// No samples.
+    pub fn is_empty(&self) -> bool {
+        self.r.is_empty()
+    }
 }
 
 impl CellSolution {

@@ -13,7 +13,7 @@
 //! committed under `docs/derivations/` (see [`paper_sets`]).
 //!
 //! ```
-//! use fibernet::{Kernel, PaperLaw, derive::derive};
+//! use fibernet::{Kernel, PaperLaw, report::derive::derive};
 //! let md = derive("small-strain", &PaperLaw::new(0.05, 0.3).unwrap(), Kernel::Virial).unwrap();
 //! assert!(md.contains("eq:nu0_transcendental") && md.contains("Cross-check"));
 //! assert!(derive("no-such-topic", &PaperLaw::material_linear(), Kernel::Virial).is_err());
