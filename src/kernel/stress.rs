@@ -351,9 +351,17 @@ fn buckled_side<L: FiberLaw, D: Number>(
     for_each_node(b0, map, |cb2, sb2, w| {
         let (c2, s2) = (sb2, cb2); // cos^2 a = sin^2 b, sin^2 a = cos^2 b
         let bb = def.b1 * c2 + def.b2 * s2;
-        let mm = bb * def.s + 1.0;
-        let m = mm.sqrt();
-        let phi = bb / (m + 1.0);
+        let mut mm = bb * def.s + 1.0;
+        let mut m = mm.sqrt();
+        let mut phi = bb / (m + 1.0);
+        if mm.re() < 0.25 {
+            // Deep in the buckled wedge (l2 << l1, near a = pi/2) `1 + bb` cancels: form
+            // |m|^2 = l1^2 cos^2 a + l2^2 sin^2 a directly. The strain is O(1) here, so the
+            // deformation is unscaled (s = 1) and e = |m| - 1 has no cancellation either.
+            mm = l1 * l1 * c2 + def.l2 * def.l2 * s2;
+            m = mm.sqrt();
+            phi = (m - 1.0) / def.s;
+        }
         let t = phi * law.buckled_ratio(def.s * phi);
         let f = match kernel {
             Kernel::Virial => t / m,
