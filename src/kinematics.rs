@@ -29,6 +29,8 @@ pub struct Deformation<D> {
     pub(crate) b1: D,
     pub(crate) b2: D,
     pub(crate) ln_l2: Option<D>,
+    /// `eps* - e1`, given exactly by the caller near the lock (else formed from `e1`).
+    pub(crate) gap1: Option<D>,
 }
 
 impl<D: Number> Deformation<D> {
@@ -44,6 +46,7 @@ impl<D: Number> Deformation<D> {
             b1: e1 * (e1 + 2.0),
             b2: e2 * (e2 + 2.0),
             ln_l2: None,
+            gap1: None,
         }
     }
 
@@ -63,6 +66,7 @@ impl<D: Number> Deformation<D> {
             b1: q1 * (e1 + 2.0),
             b2: q2 * (e2 + 2.0),
             ln_l2: None,
+            gap1: None,
         }
     }
 
@@ -85,7 +89,22 @@ impl<D: Number> Deformation<D> {
             b1: e1 * (e1 + 2.0),
             b2: (ln_l2 * 2.0).exp_m1(),
             ln_l2: Some(ln_l2),
+            gap1: None,
         }
+    }
+
+    /// The same deformation with the distance `eps* - e1` of axis 1 to the law's lock given
+    /// exactly (`None` leaves it to be formed from `e1`). Near the lock `e1` rounds to within a
+    /// few ulps of `eps*`, so only the caller, who knows how the stretch was specified, can state
+    /// the gap to full precision.
+    #[must_use]
+    pub fn with_lock_gap(self, gap: Option<D>) -> Self {
+        Self { gap1: gap, ..self }
+    }
+
+    /// `eps* - e1` as given by [`Deformation::with_lock_gap`], if it was.
+    pub fn lock_gap(&self) -> Option<D> {
+        self.gap1
     }
 
     /// Strain along axis 1.
@@ -132,6 +151,7 @@ impl<D: Number> Deformation<D> {
             b1: self.b2,
             b2: self.b1,
             ln_l2: None,
+            gap1: None,
         }
     }
 
@@ -162,8 +182,16 @@ impl<D: Number> Deformation<D> {
                 value: e2 + 1.0,
             });
         }
+        if let Some(gap) = self.gap1
+            && !(gap.re() > 0.0)
+        {
+            return Err(FiberError::BeyondLock {
+                stretch: 1.0 + e1,
+                lock: 1.0 + law.lock_strain().unwrap_or(f64::INFINITY),
+            });
+        }
         if let Some(es) = law.lock_strain() {
-            let emax = e1.max(e2);
+            let emax = if self.gap1.is_some() { e2 } else { e1.max(e2) };
             if emax >= es {
                 return Err(FiberError::BeyondLock {
                     stretch: 1.0 + emax,

@@ -288,7 +288,8 @@ fn taut_side<L: FiberLaw, D: Number>(
     let mut map = Map::Plain;
     if let Some(es) = lock {
         let (e1, e2) = (def.e1.re(), def.e2.re());
-        let d = (es - e1) * (2.0 + es + e1);
+        let gap1 = def.gap1.map_or(es - e1, |g| g.re());
+        let d = gap1 * (2.0 + es + e1);
         let g = (es - e2) * (2.0 + es + e2);
         let c = (d / g).sqrt().atanh();
         if c < MAP_FRACTION * a0.re() {
@@ -304,7 +305,7 @@ fn taut_side<L: FiberLaw, D: Number>(
             map = Map::Split(a0r - 3.0 * d);
         }
     }
-    let gap0 = lock.map(|es| -def.e1 + es);
+    let gap0 = lock.map(|es| def.gap1.unwrap_or_else(|| -def.e1 + es));
     for_each_node(a0, map, |c2, s2, w| {
         let bb = def.b1 * c2 + def.b2 * s2; // (|m|^2 - 1)/s
         let mm = bb * def.s + 1.0;

@@ -91,7 +91,12 @@ pub struct UniaxialPoint {
     pub dln_lambda_x: f64,
 }
 
-fn resolve<L: FiberLaw>(law: &L, input: Stretch) -> Result<(f64, Option<f64>), FiberError> {
+/// The axial strain `e1`, the reduced stretch and the gap `eps* - e1` to the lock (exact for a
+/// reduced stretch: `eps* (1 - X)`, so that every `X < 1` keeps its own distance to the lock).
+fn resolve<L: FiberLaw>(
+    law: &L,
+    input: Stretch,
+) -> Result<(f64, Option<f64>, Option<f64>), FiberError> {
     let lock = law.lock_strain();
     let upper = 1.0 + lock.unwrap_or(f64::INFINITY);
     match input {
@@ -100,13 +105,13 @@ fn resolve<L: FiberLaw>(law: &L, input: Stretch) -> Result<(f64, Option<f64>), F
             if x.is_nan() || x <= 0.0 || x >= 1.0 {
                 return Err(FiberError::ReducedOutOfRange { reduced: x });
             }
-            Ok((es * x, Some(x)))
+            Ok((es * x, Some(x), Some(es * (1.0 - x))))
         }
         Stretch::Axial(l) => {
             if l.is_nan() || l <= 1.0 || l >= upper || l.is_infinite() {
                 return Err(FiberError::StretchOutOfRange { stretch: l, upper });
             }
-            Ok((l - 1.0, lock.map(|es| (l - 1.0) / es)))
+            Ok((l - 1.0, lock.map(|es| (l - 1.0) / es), lock.map(|es| (1.0 + es) - l)))
         }
         Stretch::Strain(e) => {
             if e.is_nan() || e <= 0.0 || e + 1.0 >= upper || e.is_infinite() {
@@ -115,14 +120,13 @@ fn resolve<L: FiberLaw>(law: &L, input: Stretch) -> Result<(f64, Option<f64>), F
                     upper,
                 });
             }
-            Ok((e, lock.map(|es| e / es)))
+            Ok((e, lock.map(|es| e / es), lock.map(|es| es - e)))
         }
     }
 }
 
 /// Leading near-lock estimate of `ln lx` (module docs), with `eta_eff` the stiffness ratio.
-fn ln_lateral_near_lock(eps_star: f64, eta: f64, e1: f64) -> f64 {
-    let delta = eps_star - e1;
+fn ln_lateral_near_lock(eps_star: f64, eta: f64, delta: f64) -> f64 {
     let big_l = 1.0 + eps_star;
     -PI * eps_star.powi(3) / (std::f64::consts::SQRT_2 * eta * big_l.powf(1.5)) / delta.sqrt()
 }
@@ -144,22 +148,22 @@ pub fn solve_uniaxial<L: FiberLaw>(
     kernel: Kernel,
     input: Stretch,
 ) -> Result<UniaxialPoint, FiberError> {
-    let (e1, reduced) = resolve(law, input)?;
+    let (e1, reduced, gap) = resolve(law, input)?;
     let start = match ln_lateral_start(law, e1)? {
         Some(x) => x,
         None => match (
             law.lock_strain(),
             crate::asymptotic::near_lock::near_lock(law),
         ) {
-            (Some(es), Ok(nl)) if kernel == Kernel::Virial => nl.ln_lateral(es - e1).min(-0.5),
+            (Some(es), Ok(nl)) if kernel == Kernel::Virial => nl.ln_lateral(gap.unwrap_or(es - e1)).min(-0.5),
             (Some(es), _) => {
                 let eta = crate::asymptotic::small_strain::effective_eta(law);
-                ln_lateral_near_lock(es, eta, e1).min(-0.5)
+                ln_lateral_near_lock(es, eta, gap.unwrap_or(es - e1)).min(-0.5)
             }
             (None, _) => -0.5 * e1.ln_1p() - 0.5,
         },
     };
-    solve_from(law, kernel, e1, reduced, start)
+    solve_from(law, kernel, e1, reduced, gap, start)
 }
 
 /// Solve one uniaxial point at axial strain `e1` from the start `x0` for `ln lx`.
@@ -168,16 +172,18 @@ fn solve_from<L: FiberLaw>(
     kernel: Kernel,
     e1: f64,
     reduced: Option<f64>,
+    gap: Option<f64>,
     x0: f64,
 ) -> Result<UniaxialPoint, FiberError> {
     let residual = |x: f64, with_derivative: bool| -> Result<(f64, f64), FiberError> {
         if with_derivative {
             let xd = Dual64::from_re(x).derivative();
-            let def = Deformation::from_strain_and_log_stretch(Dual64::from(e1), xd);
+            let def = Deformation::from_strain_and_log_stretch(Dual64::from(e1), xd)
+                .with_lock_gap(gap.map(Dual64::from));
             let r = reduced_integrals(law, kernel, &def)?;
             Ok((r.i22.re, r.i22.eps))
         } else {
-            let def = Deformation::from_strain_and_log_stretch(e1, x);
+            let def = Deformation::from_strain_and_log_stretch(e1, x).with_lock_gap(gap);
             Ok((reduced_integrals(law, kernel, &def)?.i22, f64::NAN))
         }
     };
@@ -187,7 +193,7 @@ fn solve_from<L: FiberLaw>(
     // below x = 0, where every fiber is taut and the residual is positive.
     let (f0, df0) = residual(x0, true)?;
     if f0 == 0.0 {
-        return assemble(law, kernel, e1, reduced, x0);
+        return assemble(law, kernel, e1, reduced, gap, x0);
     }
     let newton = -f0 / df0;
     let dir = if f0 > 0.0 { -1.0 } else { 1.0 };
@@ -208,7 +214,7 @@ fn solve_from<L: FiberLaw>(
         }
         let (ft, _) = residual(xt, false)?;
         if ft == 0.0 {
-            return assemble(law, kernel, e1, reduced, xt);
+            return assemble(law, kernel, e1, reduced, gap, xt);
         }
         if ft.signum() != f0.signum() || xt == 0.0 {
             break if dir < 0.0 {
@@ -221,7 +227,7 @@ fn solve_from<L: FiberLaw>(
     };
     let start = if newton.is_finite() { x0 + newton } else { x0 };
     let x = newton_in_bracket(residual, start, lo, hi, Tolerance::default(), "uniaxial")?;
-    assemble(law, kernel, e1, reduced, x)
+    assemble(law, kernel, e1, reduced, gap, x)
 }
 
 fn assemble<L: FiberLaw>(
@@ -229,12 +235,13 @@ fn assemble<L: FiberLaw>(
     kernel: Kernel,
     e1: f64,
     reduced: Option<f64>,
+    gap: Option<f64>,
     x: f64,
 ) -> Result<UniaxialPoint, FiberError> {
     type D2 = DualSVec64<2>;
     let ed = D2::from_re(e1).derivative(0);
     let xd = D2::from_re(x).derivative(1);
-    let def = Deformation::from_strain_and_log_stretch(ed, xd);
+    let def = Deformation::from_strain_and_log_stretch(ed, xd).with_lock_gap(gap.map(D2::from));
     let r = reduced_integrals(law, kernel, &def)?;
     let grad = |d: D2| {
         let v = d
@@ -334,10 +341,11 @@ pub fn sweep_uniaxial_with_progress<L: FiberLaw>(
     for (i, xr) in sweep_points(n).into_iter().enumerate() {
         let e1 = scale * xr;
         let reduced = lock.map(|es| if scale == es { xr } else { e1 / es });
+        let gap = lock.map(|es| if scale == es { es * (1.0 - xr) } else { es - e1 });
         let p = match out.last() {
             Some(prev) => {
                 let x0 = prev.ln_lambda_x + prev.dln_lambda_x * (e1 - prev.strain);
-                solve_from(law, kernel, e1, reduced, x0)?
+                solve_from(law, kernel, e1, reduced, gap, x0)?
             }
             None => {
                 let input = Stretch::Strain(e1);

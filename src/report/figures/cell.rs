@@ -174,9 +174,13 @@ fn exponent_panel() -> Result<Plot, FigureError> {
     p.curve(Curve::new("n(η)", Stroke::Solid(0), pts));
     let asym = etas
         .iter()
-        .map(|&eta| (eta, (3.0 * std::f64::consts::PI * eta / 16.0).powf(0.4)))
+        .map(|&eta| (eta, crate::analytic::eta_laws::n_small_eta(eta)))
         .collect();
-    p.curve(Curve::new("(3πη/16)^(2/5), η → 0", Stroke::Dotted, asym));
+    p.curve(Curve::new(
+        "b*²(1 + 2b*²/7), b*⁵ = 15πη/64 (η → 0)",
+        Stroke::Dotted,
+        asym,
+    ));
     Ok(p)
 }
 
@@ -362,4 +366,21 @@ fn plots() -> Result<Vec<Plot>, FigureError> {
 pub fn render_cell(dir: &Path) -> Result<Vec<Manifest>, FigureError> {
     std::fs::create_dir_all(dir)?;
     write_all(dir, &plots()?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The small-eta guide of the n(eta) panel is the library's law: at the smallest eta drawn
+    /// it is within 1 % of n (the SPEC's `(3 pi eta/16)^(2/5)`, drawn before, is 8.5 % low).
+    #[test]
+    fn exponent_panel_draws_the_right_small_eta_law() {
+        let p = exponent_panel().unwrap();
+        let (n, guide) = (&p.curves[0].points, &p.curves[1].points);
+        let (eta, g) = guide[0];
+        assert_eq!(n[0].0, eta);
+        assert!((g / n[0].1 - 1.0).abs() < 0.01, "guide {g} vs n {}", n[0].1);
+        assert_eq!(g, crate::analytic::eta_laws::n_small_eta(eta));
+    }
 }
