@@ -2,8 +2,8 @@
 //! and of the uniaxial solver (issue 2, item 9).
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use fibernet::kernel::stress::stress;
 use fibernet::kinematics::Deformation;
-use fibernet::kernel::stress::{stress};
 use fibernet::problems::uniaxial::{Stretch, solve_uniaxial, sweep_uniaxial};
 use fibernet::{Kernel, PaperLaw};
 use num_dual::{Dual64, DualSVec64};
@@ -59,19 +59,10 @@ fn uniaxial(c: &mut Criterion) {
     let law = PaperLaw::new(0.05, 0.3).unwrap();
     let mut g = c.benchmark_group("uniaxial");
     g.bench_function("one point X=0.5", |b| {
-        b.iter(|| {
-            solve_uniaxial(&law, Kernel::Virial, Stretch::Reduced(black_box(0.5))).unwrap()
-        })
+        b.iter(|| solve_uniaxial(&law, Kernel::Virial, Stretch::Reduced(black_box(0.5))).unwrap())
     });
     g.bench_function("one point X=0.999", |b| {
-        b.iter(|| {
-            solve_uniaxial(
-                &law,
-                Kernel::Virial,
-                Stretch::Reduced(black_box(0.999)),
-            )
-            .unwrap()
-        })
+        b.iter(|| solve_uniaxial(&law, Kernel::Virial, Stretch::Reduced(black_box(0.999))).unwrap())
     });
     g.sample_size(20);
     g.bench_function("sweep 1000", |b| {

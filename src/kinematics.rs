@@ -183,7 +183,7 @@ impl<D: Number> Deformation<D> {
             });
         }
         if let Some(gap) = self.gap1
-            && !(gap.re() > 0.0)
+            && (gap.re().is_nan() || gap.re() <= 0.0)
         {
             return Err(FiberError::BeyondLock {
                 stretch: 1.0 + e1,
@@ -202,8 +202,6 @@ impl<D: Number> Deformation<D> {
         Ok(())
     }
 }
-
-
 
 /// Deformed angle `at` of a fiber at reference angle `a` (eq:alphatilde): `tan at = tan a / k`.
 pub fn deformed_angle(a: f64, k: f64) -> f64 {

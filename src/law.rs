@@ -134,7 +134,9 @@ pub fn check_law<L: FiberLaw>(law: &L) -> Result<(), FiberError> {
     let bad = |what: String| Err(FiberError::InvalidLaw { what });
     let (taut, buckled) = law.small_strain_stiffness();
     if !(taut.is_finite() && taut > 0.0) {
-        return bad(format!("c(0+) = T/e at e = 0+ must be finite and > 0, got {taut:.6e}"));
+        return bad(format!(
+            "c(0+) = T/e at e = 0+ must be finite and > 0, got {taut:.6e}"
+        ));
     }
     if !(buckled.is_finite() && buckled > 0.0 && buckled <= taut) {
         return bad(format!(
@@ -156,14 +158,18 @@ pub fn check_law<L: FiberLaw>(law: &L) -> Result<(), FiberError> {
     for f in [-0.9f64, -0.5, -0.1, -1e-8] {
         let (t, u) = (law.buckled_tension(f), law.energy(f));
         if !(t.is_finite() && u.is_finite() && t < 0.0 && u >= 0.0) {
-            return bad(format!("buckled branch at e = {f}: T = {t:.6e}, U = {u:.6e}"));
+            return bad(format!(
+                "buckled branch at e = {f}: T = {t:.6e}, U = {u:.6e}"
+            ));
         }
     }
     for f in [1e-8f64, 0.1, 0.5, 0.9] {
         let e = f * top;
         let (t, u) = (law.taut_tension(e), law.energy(e));
         if !(t.is_finite() && u.is_finite() && t > 0.0 && u >= 0.0) {
-            return bad(format!("taut branch at e = {e:.6e}: T = {t:.6e}, U = {u:.6e}"));
+            return bad(format!(
+                "taut branch at e = {e:.6e}: T = {t:.6e}, U = {u:.6e}"
+            ));
         }
     }
     Ok(())
@@ -458,7 +464,10 @@ mod tests {
                 e * e
             }
         }
-        assert!(matches!(check_law(&Nan), Err(FiberError::InvalidLaw { .. })));
+        assert!(matches!(
+            check_law(&Nan),
+            Err(FiberError::InvalidLaw { .. })
+        ));
         assert!(check_law(&PaperLaw::new(0.05, 0.3).unwrap()).is_ok());
         assert!(check_law(&LinearLaw).is_ok());
     }

@@ -4,7 +4,9 @@
 //! Quantities that can leave the range of a double (near the lock the lateral stretch falls below
 //! `1e-300`) are given with their logarithm beside them.
 
-use crate::kinematics::{Deformation, buckled_fraction, ln_density_ratio, order_parameter_from_ln_k};
+use crate::kinematics::{
+    Deformation, buckled_fraction, ln_density_ratio, order_parameter_from_ln_k,
+};
 use serde::Serialize;
 
 /// The observables of a diagonal deformation `F = diag(l1, l2)`, `l1` along axis 1 (the stretch
@@ -91,7 +93,11 @@ mod tests {
         assert_relative_eq!(o.rho_excess, 1.0 / (l1 * l2) - 1.0, max_relative = 1e-14);
         let a0 = ((1.0 - l2 * l2) / (l1 * l1 - l2 * l2)).sqrt().acos();
         assert_relative_eq!(o.alpha0, a0, max_relative = 1e-14);
-        assert_relative_eq!(o.fb, 1.0 - 2.0 * a0 / std::f64::consts::PI, max_relative = 1e-14);
+        assert_relative_eq!(
+            o.fb,
+            1.0 - 2.0 * a0 / std::f64::consts::PI,
+            max_relative = 1e-14
+        );
     }
 
     #[test]

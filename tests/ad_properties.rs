@@ -5,8 +5,8 @@
 mod common;
 use common::{AD_FD_RTOL, rel};
 use fibernet::analytic::small_strain;
-use fibernet::kinematics::Deformation;
 use fibernet::kernel::stress::{energy_density, stress, tangent_stiffness};
+use fibernet::kinematics::Deformation;
 use fibernet::problems::uniaxial::{Stretch, solve_uniaxial};
 use fibernet::{Kernel, LinearLaw, PaperLaw};
 use num_dual::{Dual64, first_derivative};

@@ -3,8 +3,8 @@
 
 mod common;
 use common::loglog_slope;
-use fibernet::analytic::{far_field, small_strain};
 use fibernet::analytic::eta_laws as law;
+use fibernet::analytic::{far_field, small_strain};
 
 fn etas_small() -> Vec<f64> {
     (4..=10).map(|k| 10f64.powi(-k)).collect()

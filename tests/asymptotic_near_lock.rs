@@ -54,7 +54,8 @@ fn near_lock_reference() -> serde_json::Value {
 }
 
 fn big(v: &serde_json::Value) -> f64 {
-    v.as_str().map_or_else(|| v.as_f64().unwrap(), |s| s.parse().unwrap())
+    v.as_str()
+        .map_or_else(|| v.as_f64().unwrap(), |s| s.parse().unwrap())
 }
 
 /// `C` and `D` against `tools/ref_near_lock.py` (mpmath at 40 digits: `D` from its defining
@@ -89,7 +90,11 @@ fn near_lock_remainder_shrinks_like_sqrt_delta() {
         let x = big(&rec["e1"]);
         let p = solve_uniaxial(&law, Kernel::Virial, Stretch::Strain(x)).unwrap();
         let want = big(&rec["ln_lx"]);
-        assert!(((p.ln_lambda_x - want) / want).abs() < 1e-13, "ln lx at e1 = {x}: {} vs {want}", p.ln_lambda_x);
+        assert!(
+            ((p.ln_lambda_x - want) / want).abs() < 1e-13,
+            "ln lx at e1 = {x}: {} vs {want}",
+            p.ln_lambda_x
+        );
     }
     let ks = [6.0, 7.0, 8.0, 9.0, 10.0, 11.0];
     let mut deltas = vec![];

@@ -109,8 +109,7 @@ fn nu_and_fb_approach_lock_limits_linearly() {
         let mut nu_err = vec![];
         let mut fb_err = vec![];
         for &d in &deltas {
-            let p =
-                solve_uniaxial(&law, Kernel::Virial, Stretch::Reduced(1.0 - d / es)).unwrap();
+            let p = solve_uniaxial(&law, Kernel::Virial, Stretch::Reduced(1.0 - d / es)).unwrap();
             nu_err.push(p.nu - nu_lock);
             fb_err.push(p.fb - fb_lock);
             assert_relative_eq!(

@@ -170,7 +170,12 @@ fn small_stretch_series_matches_the_reference() {
         let s = Model::new(law).unwrap().series(5).unwrap();
         let refs = &l["series"];
         for (i, v) in refs["nu"].as_array().unwrap().iter().enumerate() {
-            assert!(rel(s.nu[i], num(v)) < 1e-11, "nu[{i}] {law:?}: {} vs {}", s.nu[i], num(v));
+            assert!(
+                rel(s.nu[i], num(v)) < 1e-11,
+                "nu[{i}] {law:?}: {} vs {}",
+                s.nu[i],
+                num(v)
+            );
         }
         // lambda_x = 1 + c1 e + c2 e^2 + ...: the reference lists c1..c5.
         for (i, v) in refs["lambda_x"].as_array().unwrap().iter().enumerate() {
@@ -193,7 +198,12 @@ fn far_field_curve_matches_the_reference() {
         let f = Model::new(law).unwrap().far_field().unwrap();
         let refs = &l["far_field"];
         assert!(rel(f.n, num(&refs["n"])) < 1e-13, "n {law:?}");
-        assert!(rel(f.h, num(&refs["h"])) < 1e-10, "h {law:?}: {} vs {}", f.h, num(&refs["h"]));
+        assert!(
+            rel(f.h, num(&refs["h"])) < 1e-10,
+            "h {law:?}: {} vs {}",
+            f.h,
+            num(&refs["h"])
+        );
         assert!(rel(f.g0, num(&refs["G0"])) < 1e-12, "G0 {law:?}");
         let lim = Model::new(law).unwrap().limits().unwrap();
         assert!(rel(lim.n, num(&refs["n"])) < 1e-13);
@@ -216,8 +226,14 @@ fn cell_matches_the_reference() {
                 .unwrap();
             let what = format!("{law:?} uc = {uc} {outer:?}");
             assert!(rel(sol.k_c(), num(&c["k_c"])) < 1e-11, "k_c {what}");
-            assert!(rel(sol.lambda_r_c(), num(&c["lambda_r_c"])) < 1e-11, "lr {what}");
-            assert!(rel(sol.traction, num(&c["traction"])) < 1e-10, "traction {what}");
+            assert!(
+                rel(sol.lambda_r_c(), num(&c["lambda_r_c"])) < 1e-11,
+                "lr {what}"
+            );
+            assert!(
+                rel(sol.traction, num(&c["traction"])) < 1e-10,
+                "traction {what}"
+            );
             let radii: Vec<f64> = c["fields"]["r"]
                 .as_array()
                 .unwrap()
@@ -228,8 +244,17 @@ fn cell_matches_the_reference() {
             for (i, v) in c["fields"]["u"].as_array().unwrap().iter().enumerate() {
                 assert!(rel(fields.u[i], num(v)) < 1e-10, "u at {} {what}", radii[i]);
             }
-            for (i, v) in c["fields"]["sigma_rr"].as_array().unwrap().iter().enumerate() {
-                assert!(rel(fields.sigma_rr[i], num(v)) < 1e-9, "sigma_rr at {} {what}", radii[i]);
+            for (i, v) in c["fields"]["sigma_rr"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .enumerate()
+            {
+                assert!(
+                    rel(fields.sigma_rr[i], num(v)) < 1e-9,
+                    "sigma_rr at {} {what}",
+                    radii[i]
+                );
             }
         }
     }

@@ -58,14 +58,23 @@ fn no_module_imports_from_a_layer_above_it() {
     let mut checked = 0;
     for f in &files {
         let rel = f.strip_prefix(&src).unwrap();
-        let top = rel.components().next().unwrap().as_os_str().to_string_lossy();
+        let top = rel
+            .components()
+            .next()
+            .unwrap()
+            .as_os_str()
+            .to_string_lossy();
         let top = top.trim_end_matches(".rs").to_string();
         if top == "lib" || top == "main" || top == "cli" {
             // The crate root re-exports the façade; the binary's CLI only uses `fibernet::`.
             continue;
         }
-        let own = layer_of(&top)
-            .unwrap_or_else(|| panic!("{} is in no layer: add it to LAYERS and ARCHITECTURE.md", rel.display()));
+        let own = layer_of(&top).unwrap_or_else(|| {
+            panic!(
+                "{} is in no layer: add it to LAYERS and ARCHITECTURE.md",
+                rel.display()
+            )
+        });
         let text = std::fs::read_to_string(f).unwrap();
         for m in named_modules(&text) {
             checked += 1;
@@ -91,8 +100,15 @@ fn no_module_imports_from_a_layer_above_it() {
             }
         }
     }
-    assert!(checked > 100, "only {checked} crate:: paths found: is the scan broken?");
-    assert!(violations.is_empty(), "upward imports:\n{}", violations.join("\n"));
+    assert!(
+        checked > 100,
+        "only {checked} crate:: paths found: is the scan broken?"
+    );
+    assert!(
+        violations.is_empty(),
+        "upward imports:\n{}",
+        violations.join("\n")
+    );
 }
 
 /// The layer of a name re-exported at the crate root.

@@ -6,8 +6,8 @@
 mod common;
 use common::{STRESS_RTOL, load, num, rel};
 use fibernet::PaperLaw;
-use fibernet::kinematics::Deformation;
 use fibernet::kernel::stress::{Kernel, reduced_integrals, stress};
+use fibernet::kinematics::Deformation;
 
 #[test]
 fn reduced_integrals_and_stresses_match_reference() {

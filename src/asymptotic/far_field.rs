@@ -26,9 +26,9 @@
 use crate::analytic::far_field::exponent;
 use crate::asymptotic::small_strain::effective_eta;
 use crate::error::FiberError;
-use crate::law::FiberLaw;
-use crate::kinematics::Deformation;
 use crate::kernel::stress::{Kernel, stress};
+use crate::kinematics::Deformation;
+use crate::law::FiberLaw;
 use nalgebra::{Const, U1};
 use num_dual::{Dual64, DualVec};
 

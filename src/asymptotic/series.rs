@@ -18,12 +18,12 @@ use crate::Number;
 use crate::analytic::small_strain::nu_c;
 use crate::asymptotic::small_strain::effective_eta;
 use crate::error::FiberError;
-use crate::law::FiberLaw;
-use crate::kinematics::Deformation;
 use crate::kernel::stress::{Kernel, reduced_integrals};
-use taylor::Taylor;
+use crate::kinematics::Deformation;
+use crate::law::FiberLaw;
 use num_dual::{Dual64, DualNum, first_derivative};
 use std::f64::consts::FRAC_2_PI;
+use taylor::Taylor;
 
 /// Largest order [`small_stretch_series`] computes.
 pub const MAX_ORDER: usize = 24;

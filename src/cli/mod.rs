@@ -245,7 +245,9 @@ fn flag(name: &str) -> String {
 impl From<FiberError> for UserError {
     fn from(e: FiberError) -> Self {
         UserError(match e {
-            FiberError::EtaOutOfRange { eta } => format!("--eta must be in (0, 1], got {}", g6(eta)),
+            FiberError::EtaOutOfRange { eta } => {
+                format!("--eta must be in (0, 1], got {}", g6(eta))
+            }
             FiberError::EpsStarOutOfRange { eps_star } => {
                 format!("--eps-star must be > 0 (or inf), got {}", g6(eps_star))
             }
@@ -359,7 +361,10 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
         Command::Uniaxial(args) => uniaxial(args, out),
         Command::Cell(args) => cell(args, out),
         Command::Derive { topic, list, law } => {
-            let names: Vec<&str> = fibernet::report::derive::topics().iter().map(|t| t.name).collect();
+            let names: Vec<&str> = fibernet::report::derive::topics()
+                .iter()
+                .map(|t| t.name)
+                .collect();
             if list {
                 for t in fibernet::report::derive::topics() {
                     out.push_str(&format!("{:<14} {}\n", t.name, t.title));
@@ -392,8 +397,8 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
             Ok(())
         }
         Command::Figures { out: dir } => {
-            let written =
-                fibernet::report::figures::render_all(&dir).map_err(|e| UserError(e.to_string()))?;
+            let written = fibernet::report::figures::render_all(&dir)
+                .map_err(|e| UserError(e.to_string()))?;
             for m in written {
                 out.push_str(&format!("{}\n", dir.join(&m.file).display()));
             }
@@ -506,19 +511,16 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
             points: n as usize,
             max_strain: Some(scale),
         };
-        let pts = model.sweep_with_progress(
-            &opts,
-            |done, total| {
-                let pct = 100 * done / total;
-                if show && pct >= last + 5 {
-                    last = pct;
-                    eprint!("\rsweep: {pct:3}% ({done}/{total})");
-                    if done == total {
-                        eprintln!();
-                    }
+        let pts = model.sweep_with_progress(&opts, |done, total| {
+            let pct = 100 * done / total;
+            if show && pct >= last + 5 {
+                last = pct;
+                eprint!("\rsweep: {pct:3}% ({done}/{total})");
+                if done == total {
+                    eprintln!();
                 }
-            },
-        )?;
+            }
+        })?;
         out.push_str(&output::render_list(
             &pts,
             format,

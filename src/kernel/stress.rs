@@ -36,8 +36,8 @@
 
 use crate::Number;
 use crate::error::FiberError;
-use crate::law::FiberLaw;
 use crate::kinematics::Deformation;
+use crate::law::FiberLaw;
 use crate::numeric::quadrature::{carlson_rd, gauss_legendre};
 use num_dual::DualSVec64;
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2};

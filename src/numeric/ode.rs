@@ -146,5 +146,12 @@ pub fn integrate<R: OdeRhs<N>, const N: usize>(
             reason: e.to_string(),
         });
     }
-    Ok((traj, if reached { OdeEnd::Reached } else { OdeEnd::Stopped }))
+    Ok((
+        traj,
+        if reached {
+            OdeEnd::Reached
+        } else {
+            OdeEnd::Stopped
+        },
+    ))
 }

@@ -10,7 +10,55 @@
 //! * confirms the root before returning it: `f` changes sign across `[x - h, x + h]` with `h` the
 //!   final tolerance (or `f(x) = 0` exactly), otherwise it reports failure.
 
+use crate::Number;
 use crate::error::FiberError;
+use num_dual::Dual64;
+
+/// A scalar residual as the solver sees it: `eval(x, true)` gives `(f(x), f'(x))`,
+/// `eval(x, false)` may skip the derivative (anything in its place), which the bracket search and
+/// the final confirmation use.
+///
+/// Closures `FnMut(f64, bool) -> Result<(f64, f64), FiberError>` are residuals (for equations
+/// whose derivative comes from elsewhere, e.g. the rate of an ODE event); a residual written once
+/// generic over the number type is one through [`Ad`].
+pub trait Residual {
+    /// The value, and with `with_derivative` the derivative.
+    ///
+    /// # Errors
+    /// The model's, passed on by the solver.
+    fn eval(&mut self, x: f64, with_derivative: bool) -> Result<(f64, f64), FiberError>;
+}
+
+impl<F: FnMut(f64, bool) -> Result<(f64, f64), FiberError>> Residual for F {
+    fn eval(&mut self, x: f64, with_derivative: bool) -> Result<(f64, f64), FiberError> {
+        self(x, with_derivative)
+    }
+}
+
+/// A residual written once, generic over [`Number`]: the solver evaluates it as `f64` where it
+/// needs a value and as a dual number where it needs the derivative too (wrap it in [`Ad`]).
+pub trait GenericResidual {
+    /// `f(x)` in any number type.
+    ///
+    /// # Errors
+    /// The model's.
+    fn residual<D: Number>(&self, x: D) -> Result<D, FiberError>;
+}
+
+/// The [`Residual`] of a [`GenericResidual`]: values in `f64`, derivatives by one `Dual64`.
+#[derive(Debug, Clone, Copy)]
+pub struct Ad<R>(pub R);
+
+impl<R: GenericResidual> Residual for Ad<R> {
+    fn eval(&mut self, x: f64, with_derivative: bool) -> Result<(f64, f64), FiberError> {
+        if with_derivative {
+            let v = self.0.residual(Dual64::from_re(x).derivative())?;
+            Ok((v.re, v.eps))
+        } else {
+            Ok((self.0.residual(x)?, f64::NAN))
+        }
+    }
+}
 
 /// Stopping tolerances on the step in `x`: stop when `|dx| <= abs + rel |x|`.
 #[derive(Debug, Clone, Copy)]
@@ -46,19 +94,16 @@ impl Default for Tolerance {
 /// # Errors
 /// [`FiberError::NoConvergence`] if the bracket does not bracket a sign change, if `f` is not
 /// finite, or if no confirmed root is found in 300 steps; errors of `f` are passed on.
-pub fn newton_bracketed<F>(
-    mut f: F,
+pub fn newton_bracketed<R: Residual>(
+    mut f: R,
     x0: f64,
     lo: f64,
     hi: f64,
     tol: Tolerance,
     solver: &'static str,
-) -> Result<f64, FiberError>
-where
-    F: FnMut(f64, bool) -> Result<(f64, f64), FiberError>,
-{
-    let (flo, _) = f(lo, false)?;
-    let (fhi, _) = f(hi, false)?;
+) -> Result<f64, FiberError> {
+    let (flo, _) = f.eval(lo, false)?;
+    let (fhi, _) = f.eval(hi, false)?;
     newton_in_bracket(f, x0, (lo, flo), (hi, fhi), tol, solver)
 }
 
@@ -66,17 +111,14 @@ where
 ///
 /// # Errors
 /// As [`newton_bracketed`].
-pub fn newton_in_bracket<F>(
-    mut f: F,
+pub fn newton_in_bracket<R: Residual>(
+    mut f: R,
     x0: f64,
     (lo, flo): (f64, f64),
     (hi, fhi): (f64, f64),
     tol: Tolerance,
     solver: &'static str,
-) -> Result<f64, FiberError>
-where
-    F: FnMut(f64, bool) -> Result<(f64, f64), FiberError>,
-{
+) -> Result<f64, FiberError> {
     let fail = |reason: String| FiberError::NoConvergence { solver, reason };
     if flo == 0.0 {
         return Ok(lo);
@@ -102,7 +144,7 @@ where
     let mut dx_old = (b - a).abs();
     let mut dx = dx_old;
     for _ in 0..300 {
-        let (fx, dfx) = f(x, true)?;
+        let (fx, dfx) = f.eval(x, true)?;
         if !fx.is_finite() {
             return Err(fail(format!("residual is not finite at x = {x:e}")));
         }
@@ -140,25 +182,22 @@ where
     Err(fail("300 steps without convergence".into()))
 }
 
-fn confirm<F>(
-    f: &mut F,
+fn confirm<R: Residual>(
+    f: &mut R,
     x: f64,
     h: f64,
     (x_prev, f_prev): (f64, f64),
     solver: &'static str,
-) -> Result<f64, FiberError>
-where
-    F: FnMut(f64, bool) -> Result<(f64, f64), FiberError>,
-{
+) -> Result<f64, FiberError> {
     // Cheapest proof: the last evaluated point x_prev is within h of x; one evaluation just past
     // x, away from x_prev, with the opposite sign brackets the root in a 2h-wide interval.
     let d = if x >= x_prev { 1.0 } else { -1.0 };
     let reach = h.max((x - x_prev).abs()).max(4.0 * f64::EPSILON * x.abs());
-    let (fa, _) = f(x + d * reach, false)?;
+    let (fa, _) = f.eval(x + d * reach, false)?;
     if fa == 0.0 || fa.signum() != f_prev.signum() {
         return Ok(x);
     }
-    let (fx, _) = f(x, false)?;
+    let (fx, _) = f.eval(x, false)?;
     if fx == 0.0 {
         return Ok(x);
     }
@@ -168,7 +207,7 @@ where
     for k in 0..4 {
         let hk = h * 4f64.powi(k);
         for side in [-1.0, 1.0] {
-            let (fs, _) = f(x + side * hk, false)?;
+            let (fs, _) = f.eval(x + side * hk, false)?;
             if fs == 0.0 || fs.signum() != fx.signum() {
                 return Ok(x);
             }
@@ -178,6 +217,33 @@ where
         solver,
         reason: format!("no sign change of the residual around x = {x:e}"),
     })
+}
+
+#[cfg(test)]
+mod generic_tests {
+    use super::*;
+
+    struct Cubic(f64);
+    impl GenericResidual for Cubic {
+        fn residual<D: Number>(&self, x: D) -> Result<D, FiberError> {
+            Ok(x * x * x - x.sin() * self.0 - 2.0)
+        }
+    }
+
+    #[test]
+    fn a_generic_residual_is_solved_with_its_dual_derivative() {
+        let mut r = Ad(Cubic(0.5));
+        // The derivative from the dual number matches a central difference.
+        for x in [0.3, 1.1, 2.0] {
+            let (_, d) = r.eval(x, true).unwrap();
+            let h = 1e-6;
+            let fd =
+                (r.eval(x + h, false).unwrap().0 - r.eval(x - h, false).unwrap().0) / (2.0 * h);
+            assert!((d - fd).abs() < 1e-8 * d.abs(), "{d} vs {fd}");
+        }
+        let x = newton_bracketed(Ad(Cubic(0.5)), 1.0, 0.0, 3.0, Tolerance::default(), "t").unwrap();
+        assert!(Cubic(0.5).residual(x).unwrap().abs() < 1e-14);
+    }
 }
 
 #[cfg(test)]

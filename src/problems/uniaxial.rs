@@ -15,15 +15,16 @@
 //! The tangent modulus `dSigma_zz/dlz` on the path is by implicit differentiation:
 //! `dx/de1 = -(dI_22/de1)/(dI_22/dx)` with both partials from one `DualSVec64<2>` evaluation.
 
+use crate::Number;
 use crate::asymptotic::small_strain::ln_lateral_start;
 use crate::error::FiberError;
-use crate::law::FiberLaw;
-use crate::numeric::roots::{Tolerance, newton_in_bracket};
 use crate::kernel::stress::{Kernel, reduced_integrals};
 use crate::kinematics::{Deformation, poisson_ratio};
+use crate::law::FiberLaw;
+use crate::numeric::roots::{Ad, GenericResidual, Residual, Tolerance, newton_in_bracket};
 use crate::observables::Observables;
 use crate::observables::serialize_logged;
-use num_dual::{Dual64, DualSVec64};
+use num_dual::DualSVec64;
 use serde::Serialize;
 use std::f64::consts::{FRAC_2_PI, PI};
 
@@ -111,7 +112,11 @@ fn resolve<L: FiberLaw>(
             if l.is_nan() || l <= 1.0 || l >= upper || l.is_infinite() {
                 return Err(FiberError::StretchOutOfRange { stretch: l, upper });
             }
-            Ok((l - 1.0, lock.map(|es| (l - 1.0) / es), lock.map(|es| (1.0 + es) - l)))
+            Ok((
+                l - 1.0,
+                lock.map(|es| (l - 1.0) / es),
+                lock.map(|es| (1.0 + es) - l),
+            ))
         }
         Stretch::Strain(e) => {
             if e.is_nan() || e <= 0.0 || e + 1.0 >= upper || e.is_infinite() {
@@ -155,7 +160,9 @@ pub fn solve_uniaxial<L: FiberLaw>(
             law.lock_strain(),
             crate::asymptotic::near_lock::near_lock(law),
         ) {
-            (Some(es), Ok(nl)) if kernel == Kernel::Virial => nl.ln_lateral(gap.unwrap_or(es - e1)).min(-0.5),
+            (Some(es), Ok(nl)) if kernel == Kernel::Virial => {
+                nl.ln_lateral(gap.unwrap_or(es - e1)).min(-0.5)
+            }
             (Some(es), _) => {
                 let eta = crate::asymptotic::small_strain::effective_eta(law);
                 ln_lateral_near_lock(es, eta, gap.unwrap_or(es - e1)).min(-0.5)
@@ -164,6 +171,23 @@ pub fn solve_uniaxial<L: FiberLaw>(
         },
     };
     solve_from(law, kernel, e1, reduced, gap, start)
+}
+
+/// The residual of the lateral equilibrium, `I_22(e1, x)` with `x = ln lx` (module docs),
+/// written once for every number type.
+struct LateralResidual<'a, L> {
+    law: &'a L,
+    kernel: Kernel,
+    e1: f64,
+    gap: Option<f64>,
+}
+
+impl<L: FiberLaw> GenericResidual for LateralResidual<'_, L> {
+    fn residual<D: Number>(&self, x: D) -> Result<D, FiberError> {
+        let def = Deformation::from_strain_and_log_stretch(D::from(self.e1), x)
+            .with_lock_gap(self.gap.map(D::from));
+        Ok(reduced_integrals(self.law, self.kernel, &def)?.i22)
+    }
 }
 
 /// Solve one uniaxial point at axial strain `e1` from the start `x0` for `ln lx`.
@@ -175,23 +199,17 @@ fn solve_from<L: FiberLaw>(
     gap: Option<f64>,
     x0: f64,
 ) -> Result<UniaxialPoint, FiberError> {
-    let residual = |x: f64, with_derivative: bool| -> Result<(f64, f64), FiberError> {
-        if with_derivative {
-            let xd = Dual64::from_re(x).derivative();
-            let def = Deformation::from_strain_and_log_stretch(Dual64::from(e1), xd)
-                .with_lock_gap(gap.map(Dual64::from));
-            let r = reduced_integrals(law, kernel, &def)?;
-            Ok((r.i22.re, r.i22.eps))
-        } else {
-            let def = Deformation::from_strain_and_log_stretch(e1, x).with_lock_gap(gap);
-            Ok((reduced_integrals(law, kernel, &def)?.i22, f64::NAN))
-        }
-    };
+    let mut residual = Ad(LateralResidual {
+        law,
+        kernel,
+        e1,
+        gap,
+    });
     let x0 = x0.min(-f64::MIN_POSITIVE);
     // One Newton step from the start gives the scale of the search for the bracket: try twice
     // the step past the start, then widen by 4 until the residual changes sign. The root lies
     // below x = 0, where every fiber is taut and the residual is positive.
-    let (f0, df0) = residual(x0, true)?;
+    let (f0, df0) = residual.eval(x0, true)?;
     if f0 == 0.0 {
         return assemble(law, kernel, e1, reduced, gap, x0);
     }
@@ -212,7 +230,7 @@ fn solve_from<L: FiberLaw>(
                 reason: "the lateral stretch would be below exp(-1e306)".into(),
             });
         }
-        let (ft, _) = residual(xt, false)?;
+        let (ft, _) = residual.eval(xt, false)?;
         if ft == 0.0 {
             return assemble(law, kernel, e1, reduced, gap, xt);
         }
@@ -241,7 +259,9 @@ fn assemble<L: FiberLaw>(
     type D2 = DualSVec64<2>;
     let ed = D2::from_re(e1).derivative(0);
     let xd = D2::from_re(x).derivative(1);
-    let def = Deformation::from_strain_and_log_stretch(ed, xd).with_lock_gap(gap.map(D2::from));
+    // The gap eps* - e1 moves with e1: value `g` exactly, derivative -1 along e1.
+    let gap_d = gap.map(|g| (-ed + e1) + g);
+    let def = Deformation::from_strain_and_log_stretch(ed, xd).with_lock_gap(gap_d);
     let r = reduced_integrals(law, kernel, &def)?;
     let grad = |d: D2| {
         let v = d
@@ -341,7 +361,13 @@ pub fn sweep_uniaxial_with_progress<L: FiberLaw>(
     for (i, xr) in sweep_points(n).into_iter().enumerate() {
         let e1 = scale * xr;
         let reduced = lock.map(|es| if scale == es { xr } else { e1 / es });
-        let gap = lock.map(|es| if scale == es { es * (1.0 - xr) } else { es - e1 });
+        let gap = lock.map(|es| {
+            if scale == es {
+                es * (1.0 - xr)
+            } else {
+                es - e1
+            }
+        });
         let p = match out.last() {
             Some(prev) => {
                 let x0 = prev.ln_lambda_x + prev.dln_lambda_x * (e1 - prev.strain);

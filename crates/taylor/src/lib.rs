@@ -39,8 +39,8 @@ use num_traits::{FromPrimitive, Inv, Num, One, Signed, Zero};
 /// use taylor::Taylor;
 /// use num_dual::DualNum;
 ///
-/// // Any function written for the crate's `Number` trait runs on Taylor series.
-/// fn f<D: fibernet::Number>(x: D) -> D {
+/// // Any function written generically over num-dual's numbers runs on Taylor series.
+/// fn f<D: DualNum<Primitive = f64> + Copy>(x: D) -> D {
 ///     x.exp() * x.sin()
 /// }
 ///
@@ -1946,7 +1946,7 @@ mod tests {
         (x.sin() * x.exp() + x.sqrt()).atan2(x * 2.0)
     }
 
-    fn g<D: DualNum<f64> + Copy>(x: D) -> D {
+    fn g<D: DualNum<Primitive = f64> + Copy>(x: D) -> D {
         let y = x.powi(3) - x.ln_1p() * x.cosh();
         if y > 0.0 {
             y.sqrt() * x.tanh()

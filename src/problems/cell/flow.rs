@@ -5,8 +5,8 @@
 use super::{CellLoad, CellPoint};
 use crate::Number;
 use crate::error::FiberError;
-use crate::kinematics::Deformation;
 use crate::kernel::stress::{Kernel, stress};
+use crate::kinematics::Deformation;
 use crate::law::FiberLaw;
 use crate::numeric::ode::{self, OdeEnd, OdeRhs, OdeTolerance, Stop, Trajectory};
 use nalgebra::{Const, U1};
@@ -124,7 +124,13 @@ impl<'a, L: FiberLaw> Flow<'a, L> {
     ///
     /// # Errors
     /// The model's error where the flow fails on the way, or [`FiberError::NoConvergence`].
-    pub fn flow_to(&self, s0: f64, s1: f64, y0: [f64; 2], rtol: f64) -> Result<[f64; 2], FiberError> {
+    pub fn flow_to(
+        &self,
+        s0: f64,
+        s1: f64,
+        y0: [f64; 2],
+        rtol: f64,
+    ) -> Result<[f64; 2], FiberError> {
         // A component may start at exactly 0 (the bounded disc's outer edge).
         let atol = rtol * 1e-3 * y0[0].abs().max(y0[1].abs());
         let (traj, end) = ode::integrate(self, s0, s1, y0, OdeTolerance { rtol, atol }, None)?;
@@ -150,10 +156,13 @@ impl<'a, L: FiberLaw> Flow<'a, L> {
 
 fn finish<const N: usize>(traj: Trajectory<N>, end: OdeEnd) -> Result<[f64; N], FiberError> {
     match end {
-        OdeEnd::Reached => traj.last().map(|(_, y)| y).ok_or(FiberError::NoConvergence {
-            solver: "cell ODE",
-            reason: "no output".into(),
-        }),
+        OdeEnd::Reached => traj
+            .last()
+            .map(|(_, y)| y)
+            .ok_or(FiberError::NoConvergence {
+                solver: "cell ODE",
+                reason: "no output".into(),
+            }),
         OdeEnd::Failed(e) => Err(e),
         OdeEnd::Stopped => Err(FiberError::NoConvergence {
             solver: "cell ODE",

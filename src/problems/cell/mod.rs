@@ -36,10 +36,10 @@ mod sheet;
 use crate::error::FiberError;
 use crate::kernel::stress::Kernel;
 use crate::law::FiberLaw;
+use crate::observables::Observables;
 use fields::{Track, fields_from, sample_points};
 use flow::Flow;
 use serde::Serialize;
-use crate::observables::Observables;
 
 /// The load at the cell boundary.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -354,4 +354,3 @@ pub fn traction_curve<L: FiberLaw>(
     let o = CellOptions { points: 0, ..*opts };
     sheet::solve_infinite(Flow::new(law, kernel), &loads, &o)
 }
-

@@ -37,9 +37,8 @@ pub(super) fn solve_infinite<L: FiberLaw>(
     order.sort_by(|&a, &b| key(&loads[a]).total_cmp(&key(&loads[b])));
     let last_load = loads[*order.last().expect("at least one load")];
     let s_end = -(opts.far_start.ln() * 3.0 + 50.0);
-    let stop: Stop<'_, 2> = Box::new(move |y: &[f64; 2]| {
-        flow.event_value(last_load, *y).is_ok_and(|g| g >= 0.0)
-    });
+    let stop: Stop<'_, 2> =
+        Box::new(move |y: &[f64; 2]| flow.event_value(last_load, *y).is_ok_and(|g| g >= 0.0));
     let (traj, end) = flow.trajectory(0.0, s_end, y0, opts.rtol, Some(stop))?;
     let (xs, ys) = (&traj.s, &traj.y);
     // A fiber locking on the way is the answer, with its own variant; a trial state with
@@ -143,10 +142,7 @@ fn locate_event<L: FiberLaw>(
         } else {
             flow.flow_to(s_prev, s_prev + h, y_prev, rtol)?
         };
-        Ok((
-            flow.event_value(load, y)?,
-            flow.event_rate(load, y)?,
-        ))
+        Ok((flow.event_value(load, y)?, flow.event_rate(load, y)?))
     };
     // h runs from 0 (g < 0) to h0 (g >= 0); h0 < 0 for inward integration.
     let h = newton_bracketed(
@@ -167,4 +163,3 @@ fn locate_event<L: FiberLaw>(
     };
     Ok((s_prev + h, y))
 }
-

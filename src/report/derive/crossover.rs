@@ -3,13 +3,11 @@
 use super::doc::{
     CHECK_HEAD, Doc, NUM_HEAD, check, cross_check, num, opaque, quad, row, sample_point,
 };
-use crate::kinematics::{
-    buckled_fraction, crossover_angle, deformed_angle, orientation_density,
-};
 use crate::analytic::{lock, small_strain};
 use crate::error::FiberError;
-use crate::law::PaperLaw;
 use crate::kernel::stress::Kernel;
+use crate::kinematics::{buckled_fraction, crossover_angle, deformed_angle, orientation_density};
+use crate::law::PaperLaw;
 use std::f64::consts::FRAC_PI_2;
 
 pub(crate) fn render(d: &mut Doc, law: &PaperLaw, kernel: Kernel) -> Result<(), FiberError> {

@@ -4,11 +4,11 @@ use super::doc::{
     CHECK_HEAD, Doc, NUM_HEAD, check, cross_check, quad, row, sample_point, small_strain_probe,
     tex_num,
 };
-use crate::kinematics::{density_ratio, order_parameter, orientation_density};
 use crate::analytic::small_strain::{nu_c, rho_slope};
 use crate::error::FiberError;
-use crate::law::PaperLaw;
 use crate::kernel::stress::Kernel;
+use crate::kinematics::{density_ratio, order_parameter, orientation_density};
+use crate::law::PaperLaw;
 use crate::problems::uniaxial::{Stretch, solve_uniaxial};
 use std::f64::consts::{FRAC_PI_2, PI};
 

@@ -1,8 +1,8 @@
 //! The Markdown builder the topics share, number formatting, and small numerical helpers.
 
+use crate::kernel::stress::Kernel;
 use crate::law::PaperLaw;
 use crate::numeric::quadrature::gauss_legendre;
-use crate::kernel::stress::Kernel;
 use crate::problems::uniaxial::{Stretch, UniaxialPoint, solve_uniaxial};
 
 use super::TopicInfo;

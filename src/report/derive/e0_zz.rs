@@ -4,11 +4,11 @@
 use super::doc::{
     CHECK_HEAD, Doc, NUM_HEAD, check, cross_check, opaque, row, small_strain_probe, tex_num,
 };
-use crate::analytic::small_strain::{alpha0_c, cone_moduli, e0_zz, moment_a, moment_c, nu_c};
 use crate::analytic::eta_laws::e0_zz_near_one;
+use crate::analytic::small_strain::{alpha0_c, cone_moduli, e0_zz, moment_a, moment_c, nu_c};
 use crate::error::FiberError;
-use crate::law::PaperLaw;
 use crate::kernel::stress::Kernel;
+use crate::law::PaperLaw;
 use crate::problems::uniaxial::{Stretch, solve_uniaxial};
 use std::f64::consts::{FRAC_2_PI, PI};
 

@@ -3,11 +3,11 @@
 use super::doc::{
     CHECK_HEAD, Doc, NUM_HEAD, check, cross_check, num, opaque, rate, row, tex_num, val,
 };
-use crate::analytic::{far_field, small_strain};
 use crate::analytic::eta_laws as el;
+use crate::analytic::{far_field, small_strain};
 use crate::error::FiberError;
-use crate::law::PaperLaw;
 use crate::kernel::stress::Kernel;
+use crate::law::PaperLaw;
 use std::f64::consts::PI;
 
 pub(crate) fn render(d: &mut Doc, law: &PaperLaw, kernel: Kernel) -> Result<(), FiberError> {

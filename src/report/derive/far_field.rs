@@ -8,9 +8,9 @@ use crate::analytic::far_field::{
 use crate::analytic::small_strain::cone_moduli;
 use crate::asymptotic::far_field::far_field_curve;
 use crate::error::FiberError;
+use crate::kernel::stress::Kernel;
 use crate::law::PaperLaw;
 use crate::problems::cell::{CellLoad, CellOptions, Outer, solve_cell};
-use crate::kernel::stress::Kernel;
 
 pub(crate) fn render(d: &mut Doc, law: &PaperLaw, kernel: Kernel) -> Result<(), FiberError> {
     let eta = law.eta();

@@ -3,8 +3,8 @@
 use super::doc::{CHECK_HEAD, Doc, NUM_HEAD, check, cross_check, opaque, quad, row};
 use crate::analytic::small_strain::{cone_moduli, linear_constants};
 use crate::error::FiberError;
-use crate::law::PaperLaw;
 use crate::kernel::stress::{Kernel, tangent_stiffness};
+use crate::law::PaperLaw;
 use std::f64::consts::{FRAC_1_PI, FRAC_PI_2, FRAC_PI_4};
 
 pub(crate) fn render(d: &mut Doc, law: &PaperLaw, kernel: Kernel) -> Result<(), FiberError> {

@@ -4,8 +4,8 @@ use super::doc::{CHECK_HEAD, Doc, NUM_HEAD, check, cross_check, num, opaque, row
 use crate::analytic::lock::{alpha0_lock, fb_lock, nu_lock};
 use crate::asymptotic::near_lock::near_lock;
 use crate::error::FiberError;
-use crate::law::{FiberLaw, PaperLaw};
 use crate::kernel::stress::Kernel;
+use crate::law::{FiberLaw, PaperLaw};
 use crate::problems::uniaxial::{Stretch, solve_uniaxial};
 use std::f64::consts::{FRAC_2_PI, PI, SQRT_2};
 

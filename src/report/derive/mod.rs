@@ -33,8 +33,8 @@ mod series;
 mod small_strain;
 
 use crate::error::FiberError;
-use crate::law::PaperLaw;
 use crate::kernel::stress::Kernel;
+use crate::law::PaperLaw;
 use std::path::{Path, PathBuf};
 
 /// One derivation topic: its name (the CLI's `fibernet derive NAME`) and a one-line title.

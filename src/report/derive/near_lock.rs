@@ -3,8 +3,8 @@
 use super::doc::{CHECK_HEAD, Doc, NUM_HEAD, check, cross_check, opaque, rate, row, tex_num, val};
 use crate::asymptotic::near_lock::near_lock;
 use crate::error::FiberError;
-use crate::law::{FiberLaw, PaperLaw};
 use crate::kernel::stress::Kernel;
+use crate::law::{FiberLaw, PaperLaw};
 use crate::problems::uniaxial::{Stretch, solve_uniaxial};
 use std::f64::consts::{FRAC_PI_2, PI};
 

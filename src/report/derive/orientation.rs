@@ -1,12 +1,10 @@
 //! Topic `orientation`: eq:alphatilde, eq:Palphatilde, eq:Palpha, eq:Q2D, eq:StoQ, eq:S2D, app:order.
 
 use super::doc::{CHECK_HEAD, Doc, NUM_HEAD, check, cross_check, opaque, quad, row, sample_point};
-use crate::kinematics::{
-    deformed_angle, order_parameter, orientation_density, orientation_tensor,
-};
 use crate::error::FiberError;
-use crate::law::PaperLaw;
 use crate::kernel::stress::Kernel;
+use crate::kinematics::{deformed_angle, order_parameter, orientation_density, orientation_tensor};
+use crate::law::PaperLaw;
 use std::f64::consts::{FRAC_1_PI, FRAC_2_PI, FRAC_PI_2};
 
 pub(crate) fn render(d: &mut Doc, law: &PaperLaw, kernel: Kernel) -> Result<(), FiberError> {

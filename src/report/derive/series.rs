@@ -5,8 +5,8 @@ use super::doc::{CHECK_HEAD, Doc, NUM_HEAD, check, cross_check, opaque, row, tex
 use crate::analytic::small_strain::{e0_zz, nu_c};
 use crate::asymptotic::series::small_stretch_series;
 use crate::error::FiberError;
-use crate::law::PaperLaw;
 use crate::kernel::stress::Kernel;
+use crate::law::PaperLaw;
 use crate::problems::uniaxial::{Stretch, solve_uniaxial};
 
 const ORDER: usize = 6;

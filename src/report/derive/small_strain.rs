@@ -9,8 +9,8 @@ use crate::analytic::small_strain::{
     nu_c_residual, rho_slope,
 };
 use crate::error::FiberError;
-use crate::law::PaperLaw;
 use crate::kernel::stress::{Kernel, tangent_stiffness};
+use crate::law::PaperLaw;
 use crate::problems::uniaxial::{Stretch, solve_uniaxial};
 use std::f64::consts::PI;
 

@@ -5,8 +5,8 @@ use super::plot::{Axis, Band, Curve, Legend, Plot, Stroke};
 use super::{
     EPS_STARS, ETAS, FigureError, LINEAR_LABEL, Manifest, eps_label, eta_label, write_all,
 };
-use crate::kinematics::orientation_density;
 use crate::analytic::small_strain::{e0_zz, nu_c};
+use crate::kinematics::orientation_density;
 use crate::problems::uniaxial::{UniaxialPoint, sweep_uniaxial};
 use crate::{FiberLaw, Kernel, PaperLaw};
 use plotters::style::RGBColor;
