@@ -347,22 +347,19 @@ fn buckled_side<L: FiberLaw, D: Number>(
     } else {
         Map::Plain
     };
+    // Deep in the buckled wedge (l2 < 1/2, near a = pi/2) `1 + bb` cancels (to nothing when
+    // l2^2 is below the rounding of 1): form |m|^2 = l1^2 cos^2 a + l2^2 sin^2 a directly, and
+    // e = |m| - 1. Strains are O(1) then, so the deformation is unscaled (s = 1) and the absolute
+    // error of e near the crossover, where T is small, is that of a double.
+    // Deep in the buckled wedge (l2 < 1/2, near a = pi/2) `1 + bb` cancels (to nothing when
+    // l2^2 is below the rounding of 1): form |m|^2 = l1^2 cos^2 a + l2^2 sin^2 a directly, and
+    // e = |m| - 1. Strains are O(1) then, so the deformation is unscaled (s = 1), and near the
+    // crossover, where T is small, e keeps the absolute error of a double. Two loops, so that the
+    // ordinary one stays as lean as it was (a branch per node cost 40 % of a uniaxial point).
+    let deep = def.l2.re() < 0.5 && def.s.re() == 1.0;
     let mut p11 = D::zero();
     let mut p22 = D::zero();
-    for_each_node(b0, map, |cb2, sb2, w| {
-        let (c2, s2) = (sb2, cb2); // cos^2 a = sin^2 b, sin^2 a = cos^2 b
-        let bb = def.b1 * c2 + def.b2 * s2;
-        let mut mm = bb * def.s + 1.0;
-        let mut m = mm.sqrt();
-        let mut phi = bb / (m + 1.0);
-        if mm.re() < 0.25 {
-            // Deep in the buckled wedge (l2 << l1, near a = pi/2) `1 + bb` cancels: form
-            // |m|^2 = l1^2 cos^2 a + l2^2 sin^2 a directly. The strain is O(1) here, so the
-            // deformation is unscaled (s = 1) and e = |m| - 1 has no cancellation either.
-            mm = l1 * l1 * c2 + def.l2 * def.l2 * s2;
-            m = mm.sqrt();
-            phi = (m - 1.0) / def.s;
-        }
+    let mut add = |c2: D, s2: D, mm: D, m: D, phi: D, w: D| {
         let t = phi * law.buckled_ratio(def.s * phi);
         let f = match kernel {
             Kernel::Virial => t / m,
@@ -370,7 +367,24 @@ fn buckled_side<L: FiberLaw, D: Number>(
         } * w;
         p11 += f * c2;
         p22 += f * s2;
-    });
+    };
+    if deep {
+        let (l1sq, l2sq) = (l1 * l1, def.l2 * def.l2);
+        for_each_node(b0, map, |cb2, sb2, w| {
+            let (c2, s2) = (sb2, cb2); // cos^2 a = sin^2 b, sin^2 a = cos^2 b
+            let mm = l1sq * c2 + l2sq * s2;
+            let m = mm.sqrt();
+            add(c2, s2, mm, m, m - 1.0, w);
+        });
+    } else {
+        for_each_node(b0, map, |cb2, sb2, w| {
+            let (c2, s2) = (sb2, cb2);
+            let bb = def.b1 * c2 + def.b2 * s2;
+            let mm = bb * def.s + 1.0;
+            let m = mm.sqrt();
+            add(c2, s2, mm, m, bb / (m + 1.0), w);
+        });
+    }
     Ok((p11, p22))
 }
 
