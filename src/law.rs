@@ -239,6 +239,7 @@ impl PaperLaw {
 }
 
 impl FiberLaw for PaperLaw {
+    #[inline]
     fn taut_ratio<D: Number>(&self, e: D, gap: Option<D>) -> D {
         if self.eps_star.is_infinite() {
             return D::one();
@@ -248,6 +249,7 @@ impl FiberLaw for PaperLaw {
         (g * g).recip()
     }
 
+    #[inline]
     fn buckled_ratio<D: Number>(&self, _e: D) -> D {
         D::from(self.eta)
     }
@@ -294,9 +296,11 @@ impl FiberLaw for PaperLaw {
 pub struct LinearLaw;
 
 impl FiberLaw for LinearLaw {
+    #[inline]
     fn taut_ratio<D: Number>(&self, _e: D, _gap: Option<D>) -> D {
         D::one()
     }
+    #[inline]
     fn buckled_ratio<D: Number>(&self, _e: D) -> D {
         D::one()
     }
@@ -355,9 +359,11 @@ macro_rules! forward {
 }
 
 impl FiberLaw for Law {
+    #[inline]
     fn taut_ratio<D: Number>(&self, e: D, gap: Option<D>) -> D {
         forward!(self, l => l.taut_ratio(e, gap))
     }
+    #[inline]
     fn buckled_ratio<D: Number>(&self, e: D) -> D {
         forward!(self, l => l.buckled_ratio(e))
     }

@@ -221,25 +221,29 @@ enum Map {
 /// `sin theta = 2t/(1 + t^2)`, `dtheta = 2 dt/(1 + t^2)`, so the nodes cost no trigonometric
 /// function (the map is analytic on `[0, pi/2]`, which keeps the convergence of the rule). With a
 /// layer of scale `c` at `theta = 0`, `theta = c sinh(tau)`.
+/// Gauss–Legendre in `t = tan(theta/2)` over `[t_lo, t_hi]` (see [`for_each_node`]). A function
+/// of its own, always inlined: as a closure the compiler kept it out of line, a call per node.
+#[inline(always)]
+fn tan_half_panel<D: Number>(t_lo: D, t_hi: D, f: &mut impl FnMut(D, D, D)) {
+    let half = (t_hi - t_lo) * 0.5;
+    for &(x, w) in gauss_legendre(N_PLAIN) {
+        let t = t_lo + half * (1.0 + x);
+        let t2 = t * t;
+        let inv = (t2 + 1.0).recip();
+        let c = (-t2 + 1.0) * inv;
+        let sn = t * inv * 2.0;
+        f(c * c, sn * sn, inv * half * (2.0 * w));
+    }
+}
+
+#[inline(always)]
 fn for_each_node<D: Number>(len: D, map: Map, mut f: impl FnMut(D, D, D)) {
-    // Gauss–Legendre in t = tan(theta/2) over [t_lo, t_hi].
-    let mut panel = |t_lo: D, t_hi: D| {
-        let half = (t_hi - t_lo) * 0.5;
-        for &(x, w) in gauss_legendre(N_PLAIN) {
-            let t = t_lo + half * (1.0 + x);
-            let t2 = t * t;
-            let inv = (t2 + 1.0).recip();
-            let c = (-t2 + 1.0) * inv;
-            let sn = t * inv * 2.0;
-            f(c * c, sn * sn, inv * half * (2.0 * w));
-        }
-    };
     match map {
-        Map::Plain => panel(D::zero(), (len * 0.5).tan()),
+        Map::Plain => tan_half_panel(D::zero(), (len * 0.5).tan(), &mut f),
         Map::Split(at) => {
             let t_at = D::from((0.5 * at).tan());
-            panel(D::zero(), t_at);
-            panel(t_at, (len * 0.5).tan());
+            tan_half_panel(D::zero(), t_at, &mut f);
+            tan_half_panel(t_at, (len * 0.5).tan(), &mut f);
         }
         Map::Sinh(c) => {
             // The layer sits at theta = i c, i.e. t = tan(theta/2) = i tanh(c/2): map
@@ -359,22 +363,15 @@ fn buckled_side<L: FiberLaw, D: Number>(
     let deep = def.l2.re() < 0.5 && def.s.re() == 1.0;
     let mut p11 = D::zero();
     let mut p22 = D::zero();
-    let mut add = |c2: D, s2: D, mm: D, m: D, phi: D, w: D| {
-        let t = phi * law.buckled_ratio(def.s * phi);
-        let f = match kernel {
-            Kernel::Virial => t / m,
-            Kernel::Unit => t / mm,
-        } * w;
-        p11 += f * c2;
-        p22 += f * s2;
-    };
     if deep {
         let (l1sq, l2sq) = (l1 * l1, def.l2 * def.l2);
         for_each_node(b0, map, |cb2, sb2, w| {
             let (c2, s2) = (sb2, cb2); // cos^2 a = sin^2 b, sin^2 a = cos^2 b
             let mm = l1sq * c2 + l2sq * s2;
             let m = mm.sqrt();
-            add(c2, s2, mm, m, m - 1.0, w);
+            let f = buckled_weight(law, kernel, def.s, mm, m, m - 1.0) * w;
+            p11 += f * c2;
+            p22 += f * s2;
         });
     } else {
         for_each_node(b0, map, |cb2, sb2, w| {
@@ -382,10 +379,22 @@ fn buckled_side<L: FiberLaw, D: Number>(
             let bb = def.b1 * c2 + def.b2 * s2;
             let mm = bb * def.s + 1.0;
             let m = mm.sqrt();
-            add(c2, s2, mm, m, bb / (m + 1.0), w);
+            let f = buckled_weight(law, kernel, def.s, mm, m, bb / (m + 1.0)) * w;
+            p11 += f * c2;
+            p22 += f * s2;
         });
     }
     Ok((p11, p22))
+}
+
+/// `T/|m|^p` of a buckled fiber at `|m|^2 = mm`, strain `e = s phi`.
+#[inline(always)]
+fn buckled_weight<L: FiberLaw, D: Number>(law: &L, kernel: Kernel, s: D, mm: D, m: D, phi: D) -> D {
+    let t = phi * law.buckled_ratio(s * phi);
+    match kernel {
+        Kernel::Virial => t / m,
+        Kernel::Unit => t / mm,
+    }
 }
 
 /// Closed form of the buckled side for `T = eta e` (module docs; derivation in

@@ -113,9 +113,13 @@ pub(super) fn solve_bounded<L: FiberLaw>(
         x0,
         (lo, glo),
         (hi, ghi),
+        // The value residual (2-state flow) and the Newton residual (4-state flow) are two
+        // integrations at rtol, whose roots differ by about rtol: a step tolerance below that
+        // makes the sign-change confirmation search through the integrator's noise (seen: 4e-13
+        // apart at rtol = 1e-13), so the step tolerance is 10 rtol.
         Tolerance {
             abs: 1e-300,
-            rel: 1e-14,
+            rel: 10.0 * opts.rtol,
         },
         "cell (bounded disc)",
     )?;
