@@ -365,3 +365,66 @@ fn derive_topics() {
     assert_eq!(code, 2);
     assert!(out.is_empty() && err.contains("TOPIC"));
 }
+
+/// Errors raised by the library (not by the argument parser) name the command-line flag.
+#[test]
+fn library_errors_name_the_flag() {
+    let cases: &[(&[&str], &str)] = &[
+        (
+            &[
+                "uniaxial",
+                "--eta",
+                "0.05",
+                "--eps-star",
+                "0.3",
+                "--stretch",
+                "1.5",
+            ],
+            "--stretch",
+        ),
+        (
+            &["uniaxial", "--eta", "0.05", "--reduced", "0.5"],
+            "--reduced",
+        ),
+        (
+            &[
+                "uniaxial",
+                "--eta",
+                "0.05",
+                "--eps-star",
+                "0.3",
+                "--sweep",
+                "3",
+                "--max-strain",
+                "0.5",
+            ],
+            "--max-strain",
+        ),
+        (
+            &["cell", "--eta", "0.05", "--contraction", "1.5"],
+            "--contraction",
+        ),
+        (
+            &[
+                "cell",
+                "--eta",
+                "0.05",
+                "--contraction",
+                "0.1",
+                "--outer",
+                "0.5",
+            ],
+            "--outer",
+        ),
+        (&["limits", "--eta", "1.5"], "--eta"),
+        (&["limits", "--eta", "0.5", "--eps-star", "0"], "--eps-star"),
+    ];
+    for (args, flag) in cases {
+        let (code, out, err) = run(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?} printed {out}");
+        assert!(err.contains(flag), "{args:?}: {err}");
+        // Numbers in messages are short (%.6g), never 17-digit decimals.
+        assert!(err.len() < 160, "{args:?}: {err}");
+    }
+}

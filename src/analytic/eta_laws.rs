@@ -24,7 +24,7 @@
 use std::f64::consts::PI;
 
 /// `a*^5 = 45 pi eta/32`: the leading small-strain crossover angle as `eta -> 0`.
-fn a_star(eta: f64) -> f64 {
+pub fn a_star(eta: f64) -> f64 {
     (45.0 * PI * eta / 32.0).powf(0.2)
 }
 
@@ -44,7 +44,8 @@ pub fn alpha0_c_small_eta(eta: f64) -> f64 {
     a * (1.0 - a * a / 7.0)
 }
 
-fn b_star2(eta: f64) -> f64 {
+/// `b*^2` with `b*^5 = 15 pi eta/64`: the leading far-field exponent as `eta -> 0`.
+pub fn b_star2(eta: f64) -> f64 {
     (15.0 * PI * eta / 64.0).powf(0.4)
 }
 

@@ -2,6 +2,7 @@
 
 use crate::analytic::{far_field, lock, small_strain};
 use crate::error::FiberError;
+use crate::kinematics::buckled_fraction;
 use crate::law::FiberLaw;
 
 /// The closed-form and asymptotic limits of a law (`fibernet limits`).
@@ -62,11 +63,11 @@ pub fn limits<L: FiberLaw>(law: &L) -> Result<Limits, FiberError> {
         alpha0_c,
         // E0_zz is linear in the stiffnesses: c(0+) times its value at c(0+) = 1.
         e0_zz: c_taut * small_strain::e0_zz(eta)?,
-        fb_small: 1.0 - std::f64::consts::FRAC_2_PI * alpha0_c,
+        fb_small: buckled_fraction(alpha0_c),
         rho_slope: nu_c - 1.0,
         n: alpha0_far.tan().powi(2),
         alpha0_far,
-        fb_far: 1.0 - std::f64::consts::FRAC_2_PI * alpha0_far,
+        fb_far: buckled_fraction(alpha0_far),
         nu_lock: if finite {
             Some(lock::nu_lock(es)?)
         } else {

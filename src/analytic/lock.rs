@@ -5,7 +5,6 @@
 //! `cos a0 = 1/lz = 1/(1 + eps*)`, so `fb -> 1 - (2/pi) arccos(1/(1 + eps*))`.
 
 use crate::error::FiberError;
-use std::f64::consts::FRAC_2_PI;
 
 fn check(eps_star: f64) -> Result<(), FiberError> {
     if eps_star.is_nan() || eps_star <= 0.0 || eps_star.is_infinite() {
@@ -42,5 +41,5 @@ pub fn alpha0_lock(eps_star: f64) -> Result<f64, FiberError> {
 /// # Errors
 /// [`FiberError::EpsStarOutOfRange`] unless `eps*` is finite and positive.
 pub fn fb_lock(eps_star: f64) -> Result<f64, FiberError> {
-    Ok(1.0 - FRAC_2_PI * alpha0_lock(eps_star)?)
+    Ok(crate::kinematics::buckled_fraction(alpha0_lock(eps_star)?))
 }

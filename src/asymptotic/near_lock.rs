@@ -25,6 +25,13 @@ use crate::law::FiberLaw;
 use crate::numeric::quadrature::gauss_legendre;
 use std::f64::consts::{FRAC_PI_2, PI};
 
+/// The leading coefficient `C = (pi R / (sqrt 2 eta L^(3/2)))`, `L = 1 + eps*`, of the near-lock
+/// law for a lock of residue `R` (`R = eps*^3` for the paper's law) and buckling ratio `eta`.
+pub fn leading_coefficient(eps_star: f64, residue: f64, eta: f64) -> f64 {
+    let big_l = 1.0 + eps_star;
+    PI * residue / (std::f64::consts::SQRT_2 * eta * big_l.powf(1.5))
+}
+
 /// The near-lock law `ln lx = -C delta^(-1/2) + D` (module docs).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct NearLock {
@@ -78,7 +85,6 @@ pub fn near_lock<L: FiberLaw>(law: &L) -> Result<NearLock, FiberError> {
     }
     let eta = effective_eta(law);
     let big_l = 1.0 + es;
-    let k = r / big_l * PI / (4.0 * (0.5 * big_l).powf(1.5));
     let c0 = 1.0 / big_l;
     let a0 = (es * (2.0 + es)).sqrt().atan(); // arccos(1/L)
     let s0 = a0.sin();
@@ -101,7 +107,7 @@ pub fn near_lock<L: FiberLaw>(law: &L) -> Result<NearLock, FiberError> {
     let d = -(big_l / eta) * k0 - big_l * big_s0 + (4.0 * c0 / (1.0 + s0)).ln() - (1.0 - s0)
         + big_l.ln();
     Ok(NearLock {
-        c: big_l * k / eta,
+        c: leading_coefficient(es, r, eta),
         d,
         lock: big_l,
     })

@@ -476,26 +476,9 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
         args.format.unwrap_or(Format::Table)
     };
     let es = law.eps_star();
-    if let Some(l) = args.stretch
-        && l >= 1.0 + es
-    {
-        return Err(UserError(format!(
-            "--stretch must be in (1, {}) for eps* = {es}, got {l}",
-            1.0 + es
-        )));
-    }
-    if args.reduced.is_some() && es.is_infinite() {
-        return Err(UserError(
-            "--reduced needs a finite --eps-star (reduced = (lz - 1)/eps*)".into(),
-        ));
-    }
     if let Some(n) = args.sweep {
+        // Out-of-range values are refused by the library (mapped to the flag's name).
         let scale = match (args.max_strain, es.is_finite()) {
-            (Some(m), true) if m > es => {
-                return Err(UserError(format!(
-                    "--max-strain must be in (0, eps* = {es}], got {m}"
-                )));
-            }
             (Some(m), _) => m,
             (None, true) => es,
             (None, false) => {

@@ -26,7 +26,7 @@ use crate::observables::Observables;
 use crate::observables::serialize_logged;
 use num_dual::DualSVec64;
 use serde::Serialize;
-use std::f64::consts::{FRAC_2_PI, PI};
+use std::f64::consts::FRAC_2_PI;
 
 /// How the axial stretch is given.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -130,10 +130,10 @@ fn resolve<L: FiberLaw>(
     }
 }
 
-/// Leading near-lock estimate of `ln lx` (module docs), with `eta_eff` the stiffness ratio.
-fn ln_lateral_near_lock(eps_star: f64, eta: f64, delta: f64) -> f64 {
-    let big_l = 1.0 + eps_star;
-    -PI * eps_star.powi(3) / (std::f64::consts::SQRT_2 * eta * big_l.powf(1.5)) / delta.sqrt()
+/// Leading near-lock estimate of `ln lx` (module docs), for a law with a lock but without the
+/// full near-lock law (the unit kernel, a nonlinear buckled branch).
+fn ln_lateral_near_lock(eps_star: f64, residue: f64, eta: f64, delta: f64) -> f64 {
+    -crate::asymptotic::near_lock::leading_coefficient(eps_star, residue, eta) / delta.sqrt()
 }
 
 /// Solve one uniaxial point.
@@ -165,7 +165,13 @@ pub fn solve_uniaxial<L: FiberLaw>(
             }
             (Some(es), _) => {
                 let eta = crate::asymptotic::small_strain::effective_eta(law);
-                ln_lateral_near_lock(es, eta, gap.unwrap_or(es - e1)).min(-0.5)
+                ln_lateral_near_lock(
+                    es,
+                    law.lock_residue().unwrap_or(es.powi(3)),
+                    eta,
+                    gap.unwrap_or(es - e1),
+                )
+                .min(-0.5)
             }
             (None, _) => -0.5 * e1.ln_1p() - 0.5,
         },

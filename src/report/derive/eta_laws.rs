@@ -8,7 +8,6 @@ use crate::analytic::{far_field, small_strain};
 use crate::error::FiberError;
 use crate::kernel::stress::Kernel;
 use crate::law::PaperLaw;
-use std::f64::consts::PI;
 
 pub(crate) fn render(d: &mut Doc, law: &PaperLaw, kernel: Kernel) -> Result<(), FiberError> {
     let _ = kernel; // small-strain laws: the same for both kernels
@@ -98,8 +97,8 @@ first-order laws by $O((1-\eta)^2)$.",
     let nu = small_strain::nu_c(eta)?;
     let n = far_field::exponent(eta)?;
     let e0 = small_strain::e0_zz(eta)?;
-    let a_star = (45.0 * PI * eta / 32.0).powf(0.2);
-    let b_star2 = (15.0 * PI * eta / 64.0).powf(0.4);
+    let a_star = crate::analytic::eta_laws::a_star(eta);
+    let b_star2 = crate::analytic::eta_laws::b_star2(eta);
     d.section("Numbers at this law");
     d.para(if eta < 0.25 {
         "This $\\eta$ is on the small side ($\\eta < 0.25$, where the library starts its Newton \

@@ -88,7 +88,7 @@ ones, so the network shrinks the taut wedge as far as it can, to $2\arccos(1/(1+
 $\lambda_x \to 0$.",
     );
 
-    let c_lead = PI * r / (SQRT_2 * law.eta() * big_l.powf(1.5));
+    let c_lead = crate::asymptotic::near_lock::leading_coefficient(es, r, law.eta());
     d.section("Numbers at this law");
     let mut rows = vec![
         row(r"$L = 1 + \varepsilon^\ast$", "input", big_l),
