@@ -1,4 +1,4 @@
-//! Kinematics of a diagonal deformation (the core layer) `F = diag(l1, l2)` (SPEC §2; eq:alphatilde, eq:Palpha,
+//! Kinematics of a diagonal deformation (the core layer) `F = diag(l1, l2)` (MODEL.md §2; eq:alphatilde, eq:Palpha,
 //! eq:densityratio, eq:Q2D, eq:S2D, eq:Srho, eq:astar, eq:buckledfrac, eq:poisson, app:order).
 //!
 //! Axis 1 is the stretch axis (`z` in uniaxial stretch, the radial axis for the cell); angles are

@@ -1,4 +1,4 @@
-//! Single-fiber laws behind one trait (SPEC §1, eq:cell_T and eq:stiffness_2D).
+//! Single-fiber laws behind one trait (MODEL.md §1, eq:cell_T and eq:stiffness_2D).
 //!
 //! A fiber law gives the tension `T(e)/c0` of a fiber at engineering strain `e = |F n| - 1`,
 //! separately on the buckled branch (`e < 0`) and the taut branch (`e >= 0`): the stress integrals

@@ -1,5 +1,5 @@
 //! Property tests: derivatives by dual numbers agree with central differences (issue 2, item 8),
-//! and the virial stress is the derivative of the strain energy (SPEC §3), an independent check
+//! and the virial stress is the derivative of the strain energy (MODEL.md §3), an independent check
 //! of the stress kernel.
 
 mod common;
@@ -55,7 +55,7 @@ proptest! {
         x1 in 0.0f64..0.9,
         l2 in 0.55f64..1.1,
     ) {
-        // Sigma_11 = (dW/dl1)/l2 and Sigma_22 = (dW/dl2)/l1 with W = (2/pi) int U (SPEC §3).
+        // Sigma_11 = (dW/dl1)/l2 and Sigma_22 = (dW/dl2)/l1 with W = (2/pi) int U (MODEL.md §3).
         let law = PaperLaw::new(eta, es).unwrap();
         let l1 = 1.0 + es * x1;
         prop_assume!(l2 < l1 && (l1 - 1.0).abs() > 1e-3);

@@ -1,4 +1,4 @@
-//! The eta -> 0 and eta -> 1 laws (SPEC §7, issue 3 item 3) against the Newton solutions, with
+//! The eta -> 0 and eta -> 1 laws (MODEL.md §7, issue 3 item 3) against the Newton solutions, with
 //! the rate of the next term. Laws derived in docs/derivations/eta-laws--paper.md.
 
 mod common;
@@ -49,7 +49,7 @@ fn n_small_eta_law_and_its_correction() {
     let s2 = loglog_slope(&etas, &corr);
     assert!((s1 - 0.4).abs() < 0.02, "leading slope {s1}");
     assert!((s2 - 0.8).abs() < 0.05, "corrected slope {s2}");
-    // SPEC §7's form (3 pi eta/16)^(2/5) misses the leading coefficient: its ratio to n tends to
+    // The earlier form (3 pi eta/16)^(2/5) (docs/MODEL.md §7) misses the leading coefficient: its ratio to n tends to
     // (4/5)^(2/5), not 1.
     let e = 1e-12;
     let r = law::n_small_eta_spec_form(e) / far_field::exponent(e).unwrap();

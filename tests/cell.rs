@@ -1,4 +1,4 @@
-//! The contracting cell (issue 4): SPEC §8 checkpoints, the paper's quoted values with the unit
+//! The contracting cell (issue 4): MODEL.md §8 checkpoints, the paper's quoted values with the unit
 //! kernel, independence of the far-field start, the far-field laws with their rates, the bounded
 //! disc, traction control, and bad input.
 
@@ -24,7 +24,7 @@ fn infinite(law: &PaperLaw, kernel: Kernel, uc: f64, opts: &CellOptions) -> Cell
 
 #[test]
 fn spec_checkpoints_printed_stress() {
-    // SPEC §3/§8: uc/Rc = 0.3, eps* = 0.3: k(Rc) = 1.5187 (eta 0.05), 1.6419 (eta 1);
+    // MODEL.md §3/§8: uc/Rc = 0.3, eps* = 0.3: k(Rc) = 1.5187 (eta 0.05), 1.6419 (eta 1);
     // material-linear 1.8205, lambda_r(Rc) = 1.2743.
     let o = CellOptions::default();
     let k = |eta, es| infinite(&PaperLaw::new(eta, es).unwrap(), Kernel::Virial, 0.3, &o).k_c();
@@ -52,7 +52,7 @@ fn issue_example_eleven_digits() {
 fn unit_kernel_reproduces_paper_quotes() {
     // Paper, section "Local Isotropic Contraction": lambda_r(Rc) = 1.07 (eta 0.05), 1.33
     // (material-linear); S(Rc) = 0.21, 0.31; k(Rc) = 1.53, 1.66 (eta 1, eps* 0.3), 1.90;
-    // rho(Rc) = 1.33, 1.07. k and rho follow from the rounded lambda_r (SPEC §3, issue 4): from
+    // rho(Rc) = 1.33, 1.07. k and rho follow from the rounded lambda_r (MODEL.md §3, issue 4): from
     // lambda_r = 1.07, lambda_phi = 0.7 they are 1.5286 and 1.3351, which the paper prints as 1.53
     // and 1.33, so they are compared within the slack of a two-decimal quote (0.006).
     let o = CellOptions::default();
@@ -147,7 +147,7 @@ fn local_exponent_tends_to_n_with_the_rate_of_the_curvature() {
 fn decay_laws_of_order_and_density() {
     // eq:ff_k, eq:ff_rho: k - 1 ~ -(n+1) u/R, rho/rho0 - 1 ~ -(1-n) u/R; relative errors O(u/R).
     // At eta = 1 the first-order density excess vanishes and rho/rho0 - 1 ~ (n^2-n+1-h)(u/R)^2,
-    // i.e. R^-4 (SPEC §6).
+    // i.e. R^-4 (MODEL.md §6).
     for (eta, es) in [(0.05, 0.3), (1.0, 0.3), (1.0, f64::INFINITY)] {
         let law = PaperLaw::new(eta, es).unwrap();
         let c = far_field_curve(&law, Kernel::Virial).unwrap();

@@ -1,5 +1,5 @@
-//! The public checkpoints of SPEC §8 and the limits of SPEC §4, with their rates of approach.
-//! Sources: SPEC.md §4 and §8 (from the paper), and closed forms stated there.
+//! The public checkpoints of MODEL.md §8 and the limits of MODEL.md §4, with their rates of approach.
+//! Sources: docs/MODEL.md §4 and §8 (from the paper), and closed forms stated there.
 
 mod common;
 use approx::assert_relative_eq;
@@ -11,7 +11,7 @@ use std::f64::consts::{FRAC_2_PI, PI};
 
 #[test]
 fn material_linear_limits() {
-    // SPEC §8: nu_c(1) = 1/3, E0_zz(1) = 1/3, n(1) = 1.
+    // MODEL.md §8: nu_c(1) = 1/3, E0_zz(1) = 1/3, n(1) = 1.
     assert_relative_eq!(
         small_strain::nu_c(1.0).unwrap(),
         1.0 / 3.0,
@@ -27,14 +27,14 @@ fn material_linear_limits() {
 
 #[test]
 fn far_field_exponent_at_paper_eta() {
-    // SPEC §8: n(0.05) ~ 0.28 (paper), 0.2826 (SPEC §6).
+    // MODEL.md §8: n(0.05) ~ 0.28 (paper), 0.2826 (MODEL.md §6).
     let n: f64 = far_field::exponent(0.05).unwrap();
     assert!((n - 0.2826).abs() < 5e-5, "n(0.05) = {n}");
 }
 
 #[test]
 fn nu_c_crosses_one_near_0_1202() {
-    // SPEC §8: nu_c = 1 near eta = 0.12 (0.1202 in SPEC §4). At nu_c = 1, a0 = pi/4 and
+    // MODEL.md §8: nu_c = 1 near eta = 0.12 (0.1202 in MODEL.md §4). At nu_c = 1, a0 = pi/4 and
     // eq:nu0_transcendental is linear in eta: eta = (4 - pi)/(4 + pi).
     let eta_star = (4.0 - PI) / (4.0 + PI);
     assert!((eta_star - 0.1202).abs() < 5e-5);
@@ -49,7 +49,7 @@ fn nu_c_crosses_one_near_0_1202() {
 
 #[test]
 fn uniaxial_lambda_x_near_lock_public_values() {
-    // SPEC §4: eta = 0.05, eps* = 0.3: lx = 0.1025 at X = 0.9, 7.06e-6 at 0.99, 1.12e-19 at 0.999;
+    // MODEL.md §4: eta = 0.05, eps* = 0.3: lx = 0.1025 at X = 0.9, 7.06e-6 at 0.99, 1.12e-19 at 0.999;
     // issue 2: 1.122320911e-19 (10 significant digits).
     let law = PaperLaw::new(0.05, 0.3).unwrap();
     let lx = |x| {
@@ -64,7 +64,7 @@ fn uniaxial_lambda_x_near_lock_public_values() {
 
 #[test]
 fn nu_approaches_nu_c_linearly() {
-    // SPEC §4: nu -> nu_c as lz -> 1, error O(lz - 1) (issue 2, item 8): slope 1 on a log-log fit
+    // MODEL.md §4: nu -> nu_c as lz -> 1, error O(lz - 1) (issue 2, item 8): slope 1 on a log-log fit
     // over two decades. The O(e) coefficient comes from the stiffening (T = e + 2 e^2/eps* + ...):
     // without it (bilinear law, eps* = inf) it vanishes and the error is O(e^2), as the
     // independent series of tools/ref_limits.py confirm (tests/series_reference.rs).
@@ -95,7 +95,7 @@ fn nu_approaches_nu_c_linearly() {
 
 #[test]
 fn nu_and_fb_approach_lock_limits_linearly() {
-    // SPEC §4: nu -> 1/eps* and fb -> 1 - (2/pi) arccos(1/(1+eps*)) as lz -> 1 + eps*.
+    // MODEL.md §4: nu -> 1/eps* and fb -> 1 - (2/pi) arccos(1/(1+eps*)) as lz -> 1 + eps*.
     // Since lx vanishes faster than any power, nu - 1/eps* = delta/(e1 eps*) - lx/e1 ~
     // delta/eps*^2 and fb - fb_lock ~ (2/pi) delta/(L sqrt(L^2 - 1)), L = 1 + eps*: both O(delta).
     for (eta, es) in [(0.05, 0.3), (0.5, 1.0)] {

@@ -147,7 +147,7 @@ fn numbers_in_the_text_are_the_library_values() {
     let md = derive("far-field", &paper, Kernel::Virial).unwrap();
     let n = value_in_row(&md, r"| $n = \tan^2\alpha_0$ |");
     assert_eq!(n, far_field::exponent(0.05).unwrap());
-    assert!((n - 0.2826).abs() < 1e-4, "SPEC §6: {n}");
+    assert!((n - 0.2826).abs() < 1e-4, "MODEL.md §6: {n}");
     let md = derive("lock", &paper, Kernel::Virial).unwrap();
     assert_eq!(
         value_in_row(&md, r"| $f_b^{\rm lock}$ |"),

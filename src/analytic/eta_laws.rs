@@ -1,4 +1,4 @@
-//! Laws in the buckling ratio `eta` (SPEC §7), derived in `docs/derivations/eta-laws--paper.md`.
+//! Laws in the buckling ratio `eta` (MODEL.md §7), derived in `docs/derivations/eta-laws--paper.md`.
 //!
 //! `eta -> 0` (the crossover angle `a` is small; expand eq:A, eq:B, eq:nu0_transcendental and the
 //! far-field condition in `a`):
@@ -8,9 +8,9 @@
 //! n    = b*^2 (1 + (2/7) b*^2 + O(b*^4)),       b*^5 = 15 pi eta / 64.
 //! ```
 //!
-//! The leading law for `nu_c` is SPEC §7's `(45 pi eta/32)^(-2/5)`. For `n` the expansion gives
-//! `(15 pi eta/64)^(2/5)`, not SPEC §7's `(3 pi eta/16)^(2/5)`: the taut wedge contributes
-//! `a^5/5` to `C_pppp` at the same order as the buckled fibers' `3 pi eta/16`, which the SPEC's
+//! The leading law for `nu_c` is `(45 pi eta/32)^(-2/5)` (docs/MODEL.md §7). For `n` the expansion
+//! gives `(15 pi eta/64)^(2/5)`, not `(3 pi eta/16)^(2/5)` as once stated: the taut wedge contributes
+//! `a^5/5` to `C_pppp` at the same order as the buckled fibers' `3 pi eta/16`, which the earlier
 //! form leaves out (the tests check the rate of approach of both laws to the numerics).
 //!
 //! `eta -> 1` (first order in `1 - eta` about `a0 = pi/3` for `nu_c` and `a0 = pi/4` for `n`):
@@ -28,7 +28,7 @@ pub fn a_star(eta: f64) -> f64 {
     (45.0 * PI * eta / 32.0).powf(0.2)
 }
 
-/// `eta -> 0` leading law `nu_c ~ (45 pi eta/32)^(-2/5)` (SPEC §7).
+/// `eta -> 0` leading law `nu_c ~ (45 pi eta/32)^(-2/5)` (MODEL.md §7).
 pub fn nu_c_small_eta_leading(eta: f64) -> f64 {
     a_star(eta).powi(-2)
 }
@@ -60,7 +60,7 @@ pub fn n_small_eta(eta: f64) -> f64 {
     b2 * (1.0 + 2.0 * b2 / 7.0)
 }
 
-/// The form SPEC §7 states for `n` as `eta -> 0`, `(3 pi eta/16)^(2/5)`, kept for comparison.
+/// The earlier, incorrect form of `n` as `eta -> 0`, `(3 pi eta/16)^(2/5)` (docs/MODEL.md §7), kept for comparison.
 pub fn n_small_eta_spec_form(eta: f64) -> f64 {
     (3.0 * PI * eta / 16.0).powf(0.4)
 }

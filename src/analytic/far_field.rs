@@ -1,4 +1,4 @@
-//! Far field of the contracting cell (SPEC §6; appendix "Far-Field Decay": eq:ff_ac_beta,
+//! Far field of the contracting cell (MODEL.md §6; appendix "Far-Field Decay": eq:ff_ac_beta,
 //! eq:ff_beta, eq:ff_Crrrr, eq:ff_Cphiphiphiphi, eq:ff_k, eq:ff_S, eq:ff_rho).
 //!
 //! Far from the cell the strains are small and the law is bilinear; the displacement decays as
@@ -70,7 +70,7 @@ pub fn alpha0_far<D: Number>(eta: D) -> Result<D, FiberError> {
 ///
 /// ```
 /// let n: f64 = fibernet::analytic::far_field::exponent(0.05).unwrap();
-/// assert!((n - 0.2826).abs() < 1e-4); // SPEC §6
+/// assert!((n - 0.2826).abs() < 1e-4); // MODEL.md §6
 /// ```
 ///
 /// # Errors

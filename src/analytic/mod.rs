@@ -1,6 +1,6 @@
 //! Closed-form results of the model.
 //!
-//! * [`kinematics`]: SPEC §2 — deformed orientation density, nematic tensor, density ratio,
+//! * [`kinematics`]: MODEL.md §2 — deformed orientation density, nematic tensor, density ratio,
 //!   crossover angle, buckled fraction, Poisson ratio, orientation tensor (appendix app:order).
 //! * [`small_strain`]: the moment integrals `A(a0)`, `B(a0)`, `C(a0)` (eq:A, eq:B), the small-strain
 //!   Poisson ratio `nu_c` (eq:nu0_transcendental), `E0_zz(eta)` in closed form, the material-linear

@@ -1,4 +1,4 @@
-//! Small-strain limits of uniaxial stretch (SPEC §4; eq:nu0_transcendental, eq:A, eq:B,
+//! Small-strain limits of uniaxial stretch (MODEL.md §4; eq:nu0_transcendental, eq:A, eq:B,
 //! app:Ezz) and the material-linear constants.
 //!
 //! At small strain the fiber law is bilinear (`c = 1` taut, `c = eta` buckled) and the stress is

@@ -1,4 +1,4 @@
-//! Far-field asymptotics of the contracting cell beyond the power law (SPEC §6; extends the
+//! Far-field asymptotics of the contracting cell beyond the power law (MODEL.md §6; extends the
 //! appendix "Far-Field Decay").
 //!
 //! The solutions of eq:cell_ode that decay at infinity lie on one invariant curve of the
@@ -21,7 +21,7 @@
 //!
 //! Uses: the infinite-sheet solver starts on `er = n eps + h eps^2` (error `O(eps^3)` instead of
 //! `O(eps^2)`), and the density excess at `eta = 1`, where its first-order prefactor `-(1-n)`
-//! vanishes, is `rho/rho0 - 1 ~ (n^2 - n + 1 - h) (u/R)^2 ~ R^-4` (SPEC §6).
+//! vanishes, is `rho/rho0 - 1 ~ (n^2 - n + 1 - h) (u/R)^2 ~ R^-4` (MODEL.md §6).
 
 use crate::analytic::far_field::exponent;
 use crate::asymptotic::small_strain::effective_eta;

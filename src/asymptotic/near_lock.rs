@@ -1,4 +1,4 @@
-//! Uniaxial stretch near the lock `lz -> 1 + eps*` (SPEC §4 and §7; derivation in
+//! Uniaxial stretch near the lock `lz -> 1 + eps*` (MODEL.md §4 and §7; derivation in
 //! `docs/derivations/near-lock--paper.md`).
 //!
 //! With `delta = 1 + eps* - lz -> 0` the lateral stretch collapses faster than any power. Balance

@@ -1,4 +1,4 @@
-//! Small-stretch Taylor series of uniaxial stretch about `lz = 1` (SPEC §7, issue 3 item 4).
+//! Small-stretch Taylor series of uniaxial stretch about `lz = 1` (MODEL.md §7, issue 3 item 4).
 //!
 //! In the axial strain `e = lz - 1`, write `lx = 1 - e nu(e)`. The lateral condition
 //! `Sigma_xx = 0` is `I_22(e, -e nu) = 0`, which vanishes identically at `e = 0`; on the kernel's

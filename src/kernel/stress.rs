@@ -1,4 +1,4 @@
-//! The network stress of a diagonal deformation (SPEC §3, eq:stress, eq:Sxx, eq:cell_Srr,
+//! The network stress of a diagonal deformation (MODEL.md §3, eq:stress, eq:Sxx, eq:cell_Srr,
 //! eq:cell_Sphph).
 //!
 //! For `F = diag(l1, l2)` and the reference angle `a` measured from axis 1,
@@ -10,7 +10,7 @@
 //! ```
 //!
 //! with `p = 1` for the printed (virial) kernel `T m_i m_j / |m|` and `p = 2` for the unit-direction
-//! kernel `T m_i m_j / |m|^2` (SPEC §3). The *reduced integrals* `I_11`, `I_22` are O(1) even
+//! kernel `T m_i m_j / |m|^2` (MODEL.md §3). The *reduced integrals* `I_11`, `I_22` are O(1) even
 //! where the prefactors `l1/l2`, `l2/l1` overflow or underflow, so the uniaxial solver works with
 //! them.
 //!
@@ -18,7 +18,7 @@
 //! * The integrand has a kink at the crossover angle `a0` (`|m(a0)| = 1`); each side is integrated
 //!   on its own. `tan^2 a0 = E1/(-E2)` with `E_i = e_i (2 + e_i) = l_i^2 - 1`, free of cancellation.
 //! * Strains are carried, not stretches: `|m|^2 - 1 = E1 cos^2 a + E2 sin^2 a` and
-//!   `e = (|m|^2 - 1)/(|m| + 1)` keep full relative precision at strains of `1e-10` (SPEC §5).
+//!   `e = (|m|^2 - 1)/(|m| + 1)` keep full relative precision at strains of `1e-10` (MODEL.md §5).
 //! * Taut side: Gauss–Legendre on `[0, a0]`. Near the lock the tension has a double pole at
 //!   `a = i atanh(w)`, `w^2 = ((1+eps*)^2 - l1^2)/((1+eps*)^2 - l2^2)`; when that layer is thin the
 //!   substitution `a = c sinh(tau)`, `c = atanh(w)`, makes the integrand smooth on the scale of
@@ -50,7 +50,7 @@ pub enum Kernel {
     #[default]
     Virial,
     /// The unit-direction form `T m_i m_j / |m|^2`, which reproduces the paper's quoted cell
-    /// values (SPEC §3).
+    /// values (MODEL.md §3).
     Unit,
 }
 
@@ -103,7 +103,7 @@ pub fn reduced_integrals<L: FiberLaw, D: Number>(
     reduced_integrals_ordered(law, kernel, def)
 }
 
-/// The stress `Sigma_11`, `Sigma_22` of `F = diag(l1, l2)` (SPEC §3).
+/// The stress `Sigma_11`, `Sigma_22` of `F = diag(l1, l2)` (MODEL.md §3).
 ///
 /// ```
 /// use fibernet::{PaperLaw, Deformation, kernel::stress::{stress, Kernel}};
@@ -154,7 +154,7 @@ pub fn tangent_stiffness<L: FiberLaw>(
     Ok([g(s.s11), g(s.s22)])
 }
 
-/// Network strain energy per reference area, `W = (2/pi) int_0^{pi/2} U(e(a)) da` (SPEC §3), by
+/// Network strain energy per reference area, `W = (2/pi) int_0^{pi/2} U(e(a)) da` (MODEL.md §3), by
 /// Gauss–Legendre on each side of `a0`. Meant for moderate deformations (it is the independent
 /// check `Sigma_11 = (dW/dl1)/l2`, `Sigma_22 = (dW/dl2)/l1` in the tests), not for layers.
 ///

@@ -1,4 +1,4 @@
-//! Uniaxial stretch (SPEC §4; eq:zerosigmaxx, eq:poisson, eq:Ezz, eq:densityratio, eq:S2D).
+//! Uniaxial stretch (MODEL.md §4; eq:zerosigmaxx, eq:poisson, eq:Ezz, eq:densityratio, eq:S2D).
 //!
 //! Given the axial stretch `lz = 1 + e1` the lateral stretch `lx` solves `Sigma_xx(lz, lx) = 0`.
 //! Since `Sigma_xx = (2/pi)(lx/lz) I_22` and `lx` falls far below the smallest double near the lock,
@@ -142,7 +142,7 @@ fn ln_lateral_near_lock(eps_star: f64, residue: f64, eta: f64, delta: f64) -> f6
 /// use fibernet::{PaperLaw, Kernel, problems::uniaxial::{solve_uniaxial, Stretch}};
 /// let law = PaperLaw::new(0.05, 0.3).unwrap();
 /// let p = solve_uniaxial(&law, Kernel::Virial, Stretch::Reduced(0.9)).unwrap();
-/// assert!((p.lambda_x - 0.1025).abs() < 1e-4); // SPEC §4
+/// assert!((p.lambda_x - 0.1025).abs() < 1e-4); // MODEL.md §4
 /// ```
 ///
 /// # Errors

@@ -1,7 +1,7 @@
-//! The contracting cell in a sheet (SPEC §5; eq:cell_ode, eq:cell_bc, eq:tangent_moduli).
+//! The contracting cell in a sheet (MODEL.md §5; eq:cell_ode, eq:cell_bc, eq:tangent_moduli).
 //!
 //! Reference radius `R`, map `r(R)`, `lr = dr/dR`, `lp = r/R`. With `s = ln(R/Rc)` and the strains
-//! `ep = lp - 1 = u/R`, `er = lr - 1` as the state (SPEC §5: strains keep their digits where they
+//! `ep = lp - 1 = u/R`, `er = lr - 1` as the state (MODEL.md §5: strains keep their digits where they
 //! are `1e-10`), eq:cell_ode becomes the *autonomous* first-order system
 //!
 //! ```text
@@ -305,7 +305,7 @@ fn validate(load: CellLoad, outer: Outer, opts: &CellOptions) -> Result<(), Fibe
 /// use fibernet::{PaperLaw, Kernel, problems::cell::{solve_cell, CellLoad, Outer, CellOptions}};
 /// let law = PaperLaw::new(0.05, 0.3).unwrap();
 /// let sol = solve_cell(&law, Kernel::Virial, CellLoad::Contraction(0.3), Outer::Infinite, &CellOptions::default()).unwrap();
-/// assert!((sol.k_c() - 1.5187).abs() < 1e-4); // SPEC §8
+/// assert!((sol.k_c() - 1.5187).abs() < 1e-4); // MODEL.md §8
 /// ```
 ///
 /// # Errors

@@ -22,8 +22,8 @@ pub(crate) fn render(d: &mut Doc, law: &PaperLaw, kernel: Kernel) -> Result<(), 
         r"\nu_c = \frac13 + \frac{1-\eta}{\sqrt3\,\pi}, \qquad E^0_{zz} = \frac13 - \Big(\frac19 - \frac{\sqrt3}{6\pi}\Big)(1-\eta), \qquad n = 1 - \frac{4(1-\eta)}{3\pi}.",
     );
     d.para(
-        r"**Correction to SPEC §7.** The leading law of $\nu_c$ is SPEC's $(45\pi\eta/32)^{-2/5}$, but
-that of $n$ is $(15\pi\eta/64)^{2/5}$, not SPEC's $(3\pi\eta/16)^{2/5}$: the SPEC form drops the taut
+        r"**A correction to an earlier statement of these laws.** The leading law of $\nu_c$ is $(45\pi\eta/32)^{-2/5}$, but
+that of $n$ is $(15\pi\eta/64)^{2/5}$, not $(3\pi\eta/16)^{2/5}$ as once stated: that form drops the taut
 wedge's contribution $\alpha_0^5/5$ to $C_{\phi\phi\phi\phi}$, which is of the same order as the
 buckled fibers' $3\pi\eta/16$, and is off by the factor $(4/5)^{2/5} = 0.9146\ldots$ (step 5;
 `tools/ref_limits.py` finds the ratio $(5/4)^{2/5}$ independently).",
@@ -58,7 +58,7 @@ order $a_\ast$ and at the next $\alpha^5(1 + 5\alpha^2/7) = a_\ast^5$:",
     d.step(
         r"In the far-field condition $\sin^4\alpha\,C_{rrrr} - \cos^4\alpha\,C_{\phi\phi\phi\phi}$
 (topic `far-field`), times $\pi/2$, the taut part is $s^4C - c^4B$, in which $c^4B$ contributes the
-$\alpha^5/5$ that the SPEC form omits; the buckled part is $(3\pi\eta/16)(s^4 - c^4)$:",
+$\alpha^5/5$ that the earlier form omits; the buckled part is $(3\pi\eta/16)(s^4 - c^4)$:",
         r"s^4 C - c^4 B = \alpha^5 - \frac{\alpha^5}{5} + O(\alpha^7) = \frac45\alpha^5\Big(1 - \frac{22\alpha^2}{21}\Big), \qquad s^4 - c^4 = -\cos 2\alpha = -(1 - 2\alpha^2 + \dots).",
     );
     d.step(
@@ -127,8 +127,8 @@ first-order laws by $O((1-\eta)^2)$.",
                 el::n_small_eta(eta),
             ),
             row(
-                r"SPEC form $(3\pi\eta/16)^{2/5}$",
-                "SPEC §7",
+                r"earlier form $(3\pi\eta/16)^{2/5}$",
+                "an earlier statement",
                 el::n_small_eta_spec_form(eta),
             ),
             row(r"$1 - 4(1-\eta)/(3\pi)$", "step 10", el::n_near_one(eta)),
@@ -242,7 +242,7 @@ expected one (step 11).",
             ]);
         }
         d.para(&format!(
-            "The leading $\\nu_c$ law overshoots by a constant that tends to $8/21 = {}$; the SPEC \
+            "The leading $\\nu_c$ law overshoots by a constant that tends to $8/21 = {}$; the earlier \
              form of $n$ tends to $(4/5)^{{2/5}} = {}$ times $n$, the corrected leading law to 1:",
             num(8.0 / 21.0),
             num(opaque(0.8f64).powf(0.4))

@@ -127,7 +127,7 @@ gives the second-order excess:",
     d.step(
         r"At $\eta = 1$, $n = 1$ and the first-order term vanishes (the linear far field is
 area-preserving, $\varepsilon_r = -\varepsilon_\phi$); with $\varepsilon = A R^{-2}$ the excess decays as $R^{-4}$
-(the paper's $R^{-2(n+1)}$, SPEC §6), with a coefficient that the curvature sets:",
+(the paper's $R^{-2(n+1)}$, MODEL.md §6), with a coefficient that the curvature sets:",
         r"\frac{\rho}{\rho_0} - 1 = (1 - h)\,\varepsilon^2 + O(\varepsilon^3) = (1 - h)\,A^2 R^{-4} + O(R^{-6}).",
     );
 
@@ -169,7 +169,9 @@ area-preserving, $\varepsilon_r = -\varepsilon_\phi$); with $\varepsilon = A R^{
             row(r"$n^2 - n + 1 - h$", "step 13", n * n - n + 1.0 - curve.h),
         ],
     );
-    d.para(r"(SPEC §6 quotes $n(1) = 1$ and $n(0.05) = 0.2826$, which the paper rounds to 0.28.)");
+    d.para(
+        r"(MODEL.md §6 quotes $n(1) = 1$ and $n(0.05) = 0.2826$, which the paper rounds to 0.28.)",
+    );
 
     cross_check(d, |d| {
         let opts = CellOptions {

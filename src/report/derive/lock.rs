@@ -19,7 +19,7 @@ pub(crate) fn render(d: &mut Doc, law: &PaperLaw, kernel: Kernel) -> Result<(), 
     d.section("Statement");
     d.para(
         r"As the axial stretch approaches the lock, $\lambda_z \to 1 + \varepsilon^\ast$, the lateral
-stretch collapses, $\lambda_x \to 0$, and (eq:nuinf and SPEC §4)",
+stretch collapses, $\lambda_x \to 0$, and (eq:nuinf and MODEL.md §4)",
     );
     d.display(
         r"\nu \to \nu_\infty = \frac{1}{\varepsilon^\ast}, \qquad f_b \to 1 - \frac{2}{\pi}\arccos\frac{1}{1+\varepsilon^\ast},",

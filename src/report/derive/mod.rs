@@ -8,7 +8,7 @@
 //! asymptotic value against the numerics, with the difference and the size it is expected to have.
 //! The text is written by hand (one file per topic); only the numbers are filled in.
 //!
-//! Sources: `docs/NUMERICS.md`, `SPEC.md` and the paper's equation labels (`eq:nu0_transcendental`
+//! Sources: `docs/NUMERICS.md`, `docs/MODEL.md` and the paper's equation labels (`eq:nu0_transcendental`
 //! and so on). [`topics`] lists the topics, [`derive()`] renders one, [`write_all`] writes the set
 //! committed under `docs/derivations/` (see [`paper_sets`]).
 //!
@@ -203,7 +203,7 @@ fn index(sets: &[(&str, PaperLaw)]) -> String {
     );
     s.push_str("```\nFIBERNET_REGENERATE=1 cargo test --release --test derivations\n```\n\n");
     s.push_str(
-        "Sources: `docs/NUMERICS.md`, `SPEC.md`, and the paper (equation labels such as \
+        "Sources: `docs/NUMERICS.md`, `docs/MODEL.md`, and the paper (equation labels such as \
          `eq:nu0_transcendental`).\n\n",
     );
     s.push_str(

@@ -59,7 +59,7 @@ virial kernel and a law whose taut tension has a double pole $T \sim R/(\varepsi
     d.para(
         r"where $\cos\alpha_0 = 1/L$ and $K_0$ is the finite part of the taut integral at $\delta = 0$
 (step 3). Hence $\ln k = \ln\lambda_z - \ln\lambda_x = C\delta^{-1/2} + \ln(L - \delta) - D + o(1)$: $\lambda_x$
-vanishes faster than any power of $\delta$ (SPEC §4, §7).",
+vanishes faster than any power of $\delta$ (MODEL.md §4, §7).",
     );
 
     d.section("Assumptions");

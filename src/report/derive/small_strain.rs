@@ -49,7 +49,7 @@ on $\varepsilon^\ast$ or on the kernel.",
         r"e(\alpha) = \lvert m\rvert - 1 = \varepsilon_{11}\cos^2\alpha + \varepsilon_{22}\sin^2\alpha + O(\varepsilon^2).",
     );
     d.step(
-        r"In eq:stress (SPEC §3 normalization) the factors $(\lambda_1/\lambda_2)^{\pm1}/\lvert m\rvert^p$
+        r"In eq:stress (MODEL.md §3 normalization) the factors $(\lambda_1/\lambda_2)^{\pm1}/\lvert m\rvert^p$
 are $1 + O(\varepsilon)$ and multiply $T = O(\varepsilon)$, so with $n = (\cos\alpha, \sin\alpha)$",
         r"\Sigma_{ij} = \frac{2}{\pi}\int_0^{\pi/2} T\big(e(\alpha)\big)\,n_i n_j\,d\alpha + O(\varepsilon^2).",
     );

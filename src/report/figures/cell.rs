@@ -373,7 +373,7 @@ mod tests {
     use super::*;
 
     /// The small-eta guide of the n(eta) panel is the library's law: at the smallest eta drawn
-    /// it is within 1 % of n (the SPEC's `(3 pi eta/16)^(2/5)`, drawn before, is 8.5 % low).
+    /// it is within 1 % of n (the earlier form `(3 pi eta/16)^(2/5)`, drawn before, is 8.5 % low).
     #[test]
     fn exponent_panel_draws_the_right_small_eta_law() {
         let p = exponent_panel().unwrap();
