@@ -78,7 +78,7 @@ pub enum FiberError {
         /// What was asked for.
         what: &'static str,
     },
-    /// A fiber law failed its check (see [`crate::law::check_law`]).
+    /// A fiber law failed its check (`law::check_law`, run when a model is built).
     #[error("invalid fiber law: {what}")]
     InvalidLaw {
         /// What is wrong with it.

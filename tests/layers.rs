@@ -130,6 +130,74 @@ fn root_reexport_layer(name: &str) -> Option<usize> {
     layer_of(module)
 }
 
+/// Within a layer too, the top-level modules form no cycle (`law` may use `error`, then `error`
+/// must not name `law`).
+#[test]
+fn top_level_modules_form_no_cycle() {
+    use std::collections::{BTreeMap, BTreeSet};
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = Vec::new();
+    rust_files(&src, &mut files);
+    let mut graph: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for f in &files {
+        let rel = f.strip_prefix(&src).unwrap();
+        let top = rel
+            .components()
+            .next()
+            .unwrap()
+            .as_os_str()
+            .to_string_lossy();
+        let top = top.trim_end_matches(".rs").to_string();
+        if matches!(top.as_str(), "lib" | "main" | "cli") {
+            continue;
+        }
+        let text = std::fs::read_to_string(f).unwrap();
+        let deps = graph.entry(top.clone()).or_default();
+        for m in named_modules(&text) {
+            if m != top && layer_of(&m).is_some() && m != "Number" {
+                deps.insert(m);
+            }
+        }
+    }
+    // Depth-first search for a back edge.
+    fn visit(
+        u: &str,
+        graph: &BTreeMap<String, BTreeSet<String>>,
+        state: &mut BTreeMap<String, u8>,
+        path: &mut Vec<String>,
+    ) -> Option<Vec<String>> {
+        state.insert(u.to_string(), 1);
+        path.push(u.to_string());
+        for v in graph.get(u).into_iter().flatten() {
+            match state.get(v.as_str()) {
+                Some(1) => {
+                    let i = path.iter().position(|p| p == v).unwrap();
+                    let mut cycle = path[i..].to_vec();
+                    cycle.push(v.clone());
+                    return Some(cycle);
+                }
+                Some(_) => {}
+                None => {
+                    if let Some(c) = visit(v, graph, state, path) {
+                        return Some(c);
+                    }
+                }
+            }
+        }
+        path.pop();
+        state.insert(u.to_string(), 2);
+        None
+    }
+    let mut state = BTreeMap::new();
+    for u in graph.keys() {
+        if !state.contains_key(u.as_str())
+            && let Some(c) = visit(u, &graph, &mut state, &mut Vec::new())
+        {
+            panic!("modules import each other in a circle: {}", c.join(" -> "));
+        }
+    }
+}
+
 #[test]
 fn the_scan_sees_an_upward_import() {
     // The checker itself: a kernel file naming the problems layer is caught.
