@@ -125,8 +125,9 @@ pub trait FiberLaw {
 
 /// Check a law once, where a model is built: finite positive small-strain stiffnesses with the
 /// buckled one not above the taut one (the ratio `eta` in `(0, 1]` that the closed forms cover),
-/// a positive finite lock strain and residue, and finite tensions and energies on a probe of
-/// strains. A law that fails is refused here with the reason, instead of giving NaN later.
+/// a positive finite lock strain and a residue `>= 0` (it underflows to 0 for a tiny `eps*` and
+/// overflows for a huge one), and finite tensions and energies on a probe of
+/// strains (of the right sign, or zero where they underflow). A law that fails is refused here with the reason, instead of giving NaN later.
 ///
 /// # Errors
 /// [`FiberError::InvalidLaw`] naming what is wrong.
@@ -144,20 +145,17 @@ pub fn check_law<L: FiberLaw>(law: &L) -> Result<(), FiberError> {
         ));
     }
     if let Some(lock) = law.lock()
-        && !(lock.strain.is_finite()
-            && lock.strain > 0.0
-            && lock.residue.is_finite()
-            && lock.residue > 0.0)
+        && !(lock.strain.is_finite() && lock.strain > 0.0 && lock.residue >= 0.0)
     {
         return bad(format!(
-            "the lock needs a finite strain > 0 and residue > 0, got {:.6e} and {:.6e}",
+            "the lock needs a finite strain > 0 and a residue >= 0, got {:.6e} and {:.6e}",
             lock.strain, lock.residue
         ));
     }
-    let top = law.lock_strain().unwrap_or(1.0);
+    let top = law.lock_strain().unwrap_or(1.0).min(1.0);
     for f in [-0.9f64, -0.5, -0.1, -1e-8] {
         let (t, u) = (law.buckled_tension(f), law.energy(f));
-        if !(t.is_finite() && u.is_finite() && t < 0.0 && u >= 0.0) {
+        if !(t.is_finite() && u.is_finite() && t <= 0.0 && u >= 0.0) {
             return bad(format!(
                 "buckled branch at e = {f}: T = {t:.6e}, U = {u:.6e}"
             ));
@@ -166,7 +164,7 @@ pub fn check_law<L: FiberLaw>(law: &L) -> Result<(), FiberError> {
     for f in [1e-8f64, 0.1, 0.5, 0.9] {
         let e = f * top;
         let (t, u) = (law.taut_tension(e), law.energy(e));
-        if !(t.is_finite() && u.is_finite() && t > 0.0 && u >= 0.0) {
+        if !(t.is_finite() && u.is_finite() && t >= 0.0 && u >= 0.0) {
             return bad(format!(
                 "taut branch at e = {e:.6e}: T = {t:.6e}, U = {u:.6e}"
             ));
@@ -270,7 +268,8 @@ impl FiberLaw for PaperLaw {
             for k in (0..25).rev() {
                 acc = acc * u + (k as f64 + 1.0) / (k as f64 + 2.0);
             }
-            return acc * u * u * es2;
+            // e^2 rather than eps*^2 u^2: eps*^2 overflows for eps* above 1e154.
+            return acc * e * e;
         }
         let one_minus = -u + 1.0;
         (u / one_minus + (-u).ln_1p()) * es2

@@ -1,4 +1,4 @@
-//! The command-line contract (INTERFACE.md): JSON keys, exit codes, one-line errors with nothing
+//! The command-line contract: JSON keys, exit codes, one-line errors with nothing
 //! on stdout.
 
 use serde_json::Value;
@@ -426,5 +426,62 @@ fn library_errors_name_the_flag() {
         assert!(err.contains(flag), "{args:?}: {err}");
         // Numbers in messages are short (%.6g), never 17-digit decimals.
         assert!(err.len() < 160, "{args:?}: {err}");
+    }
+}
+
+/// Argument errors a user meets first: each one line that says what is wrong.
+#[test]
+fn argument_errors_are_one_line_and_name_the_argument() {
+    // A bare `fibernet` is a request for the help: stdout, exit 0.
+    let (code, out, err) = run(&[]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("Usage") && err.is_empty());
+    let cases: &[(&[&str], &[&str])] = &[
+        // Missing required arguments are named on the one line.
+        (
+            &["uniaxial", "--eta", "0.05", "--eps-star", "0.3"],
+            &["--stretch", "--reduced", "--sweep"],
+        ),
+        (&["figures"], &["--out"]),
+        // Negative numbers reach the range check instead of being read as flags.
+        (&["limits", "--eta", "-inf"], &["--eta", "(0, 1]"]),
+        (&["limits", "--eta", "-1e-300"], &["--eta", "(0, 1]"]),
+        // Conflicting and empty requests are refused.
+        (
+            &[
+                "uniaxial",
+                "--eta",
+                "0.05",
+                "--eps-star",
+                "0.3",
+                "--reduced",
+                "0.5",
+                "--json",
+                "--format",
+                "csv",
+            ],
+            &["--json", "--format"],
+        ),
+        (
+            &[
+                "cell",
+                "--eta",
+                "0.05",
+                "--contraction",
+                "0.3",
+                "--points",
+                "0",
+            ],
+            &["--points"],
+        ),
+    ];
+    for (args, words) in cases {
+        let (code, out, err) = run(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?} printed {out}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        for w in *words {
+            assert!(err.contains(w), "{args:?}: {err} lacks {w}");
+        }
     }
 }

@@ -78,7 +78,7 @@ struct CellArgs {
     #[arg(long, value_parser = parse_outer, allow_negative_numbers = true)]
     outer: Option<f64>,
     /// Number of field samples, log-spaced in R/Rc over [1, r-max].
-    #[arg(long, default_value_t = 50, value_parser = clap::value_parser!(u32).range(0..=100_000))]
+    #[arg(long, default_value_t = 50, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     points: u32,
     /// Farthest field sample R/Rc, >= 1 (default 100, or R_out with --outer).
     #[arg(long = "r-max", value_parser = parse_r_max, allow_negative_numbers = true)]
@@ -90,7 +90,7 @@ struct CellArgs {
     #[arg(long, value_enum)]
     format: Option<Format>,
     /// Print one JSON document (same as --format json).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "format")]
     json: bool,
 }
 
@@ -143,7 +143,7 @@ struct UniaxialArgs {
     #[arg(long, value_enum)]
     format: Option<Format>,
     /// Print one JSON document (same as --format json).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "format")]
     json: bool,
 }
 
@@ -306,31 +306,64 @@ impl LawArgs {
     }
 }
 
+/// `--flag -1e-300` and `--flag -inf` as `--flag=-1e-300`: a value that starts with `-` but is a
+/// number, after a long flag, is the flag's value (clap would read it as a flag of its own), so
+/// that it reaches the range check and gets its message.
+fn join_negative_values(args: impl Iterator<Item = String>) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for a in args {
+        let is_number = a.starts_with('-') && a[1..].parse::<f64>().is_ok();
+        if is_number
+            && let Some(prev) = out.last_mut()
+            && prev.starts_with("--")
+            && !prev.contains('=')
+            && prev.len() > 2
+        {
+            prev.push('=');
+            prev.push_str(&a);
+            continue;
+        }
+        out.push(a);
+    }
+    out
+}
+
+/// clap's error as one line: its first line, with the indented lines that continue it (the
+/// names of missing arguments) joined on, and no usage or tip.
+fn one_line(text: &str) -> String {
+    let mut lines = text.lines().filter(|l| !l.trim().is_empty());
+    let mut line = lines
+        .next()
+        .unwrap_or("error: bad arguments")
+        .trim_end()
+        .to_string();
+    for l in lines {
+        if !l.starts_with("  ") {
+            break;
+        }
+        line.push(' ');
+        line.push_str(l.trim());
+    }
+    line
+}
+
 /// Parse, run, print; returns the exit code.
 pub fn run() -> i32 {
-    let cli = match Cli::try_parse() {
+    let cli = match Cli::try_parse_from(join_negative_values(std::env::args())) {
         Ok(c) => c,
         Err(e) => {
             use clap::error::ErrorKind;
-            if matches!(
-                e.kind(),
+            match e.kind() {
                 ErrorKind::DisplayHelp
-                    | ErrorKind::DisplayVersion
-                    | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
-            ) {
-                let _ = e.print();
-                return if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
-                    2
-                } else {
-                    0
-                };
+                | ErrorKind::DisplayVersion
+                | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                    // A bare `fibernet` asks for the help: it goes to stdout, exit 0.
+                    print!("{}", e.render());
+                    return 0;
+                }
+                _ => {}
             }
-            let text = e.render().to_string();
-            let line = text
-                .lines()
-                .find(|l| !l.trim().is_empty())
-                .unwrap_or("error: bad arguments");
-            eprintln!("{}", line.trim_end());
+            eprintln!("{}", one_line(&e.render().to_string()));
             return 2;
         }
     };

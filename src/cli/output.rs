@@ -54,6 +54,16 @@ fn cell(v: &Value) -> String {
     }
 }
 
+/// A number at full precision (shortest round trip), in exponent form outside `[1e-5, 1e16)`
+/// so that `1e-320` does not print as 320 digits.
+fn full(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-5..1e16).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 fn csv_cell(v: &Value) -> String {
     match v {
         Value::Null => String::new(),
@@ -75,7 +85,7 @@ pub fn table_one(m: &Map<String, Value>) -> String {
     let mut s = String::new();
     for (k, v) in rows {
         let text = match v {
-            Value::Number(n) => format!("{}", n.as_f64().unwrap_or(f64::NAN)),
+            Value::Number(n) => full(n.as_f64().unwrap_or(f64::NAN)),
             other => cell(other),
         };
         s.push_str(&format!("{k:<w$}  {text}\n"));
