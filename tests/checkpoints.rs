@@ -125,3 +125,42 @@ fn nu_and_fb_approach_lock_limits_linearly() {
         assert_relative_eq!(fb_err[last] / deltas[last], coef, max_relative = 1e-3);
     }
 }
+
+/// Below `SERIES_STRAIN` a point comes from the small-stretch series: at reduced stretches down
+/// to the smallest doubles it gives the small-strain limits (closed forms of `analytic`), and
+/// across the threshold it agrees with the solver.
+#[test]
+fn tiny_strains_give_the_small_strain_limits() {
+    use fibernet::problems::uniaxial::SERIES_STRAIN;
+    use fibernet::{Model, PaperLaw, Stretch};
+    for (eta, es) in [(0.5, 0.3), (0.05, 0.3), (0.5, 1.0), (1.0, 0.3)] {
+        let m = Model::new(PaperLaw::new(eta, es).unwrap()).unwrap();
+        let lim = m.limits().unwrap();
+        for x in [1e-120, 1e-300, 1e-310, 1e-320] {
+            let p = m.uniaxial(Stretch::Reduced(x)).unwrap();
+            let what = format!("eta {eta} eps* {es} X {x:e}");
+            assert!((p.nu / lim.nu_c - 1.0).abs() < 1e-14, "{what}: nu {}", p.nu);
+            assert!(
+                (p.fb / lim.fb_small - 1.0).abs() < 1e-14,
+                "{what}: fb {}",
+                p.fb
+            );
+            assert!(
+                (p.e_zz / lim.e0_zz - 1.0).abs() < 1e-13,
+                "{what}: e_zz {}",
+                p.e_zz
+            );
+            assert!((p.e_tangent / lim.e0_zz - 1.0).abs() < 1e-13, "{what}");
+            assert!(p.ln_sigma_zz.is_finite() && p.ln_lambda_x < 0.0, "{what}");
+        }
+        // A reduced stretch whose strain rounds to zero is refused, not answered at lz = 1.
+        let r = m.uniaxial(Stretch::Reduced(5e-324));
+        assert_eq!(r.is_err(), es * 5e-324 == 0.0, "{r:?}");
+        // Continuity across the threshold: the solver just above, the series just below.
+        let above = m.uniaxial(Stretch::Strain(SERIES_STRAIN * 1.0001)).unwrap();
+        let below = m.uniaxial(Stretch::Strain(SERIES_STRAIN * 0.9999)).unwrap();
+        assert!((above.nu / below.nu - 1.0).abs() < 1e-13);
+        assert!((above.e_zz / below.e_zz - 1.0).abs() < 1e-12);
+        assert!((above.alpha0 / below.alpha0 - 1.0).abs() < 1e-13);
+    }
+}

@@ -19,7 +19,7 @@ use crate::Number;
 use crate::asymptotic::small_strain::ln_lateral_start;
 use crate::error::FiberError;
 use crate::kernel::stress::{Kernel, reduced_integrals};
-use crate::kinematics::{Deformation, poisson_ratio};
+use crate::kinematics::{Deformation, buckled_fraction, poisson_ratio};
 use crate::law::FiberLaw;
 use crate::numeric::roots::{Ad, GenericResidual, Residual, Tolerance, newton_in_bracket};
 use crate::observables::Observables;
@@ -106,6 +106,13 @@ fn resolve<L: FiberLaw>(
             if x.is_nan() || x <= 0.0 || x >= 1.0 {
                 return Err(FiberError::ReducedOutOfRange { reduced: x });
             }
+            if es * x == 0.0 {
+                return Err(FiberError::OutOfRange {
+                    name: "reduced",
+                    range: "(0, 1), with the strain eps* X above 0 in double precision",
+                    value: x,
+                });
+            }
             Ok((es * x, Some(x), Some(es * (1.0 - x))))
         }
         Stretch::Axial(l) => {
@@ -136,6 +143,70 @@ fn ln_lateral_near_lock(eps_star: f64, residue: f64, eta: f64, delta: f64) -> f6
     -crate::asymptotic::near_lock::leading_coefficient(eps_star, residue, eta) / delta.sqrt()
 }
 
+/// Below this axial strain a point is answered from the small-stretch series: there the series
+/// is exact to the last bit (its next term is below `1e-200` relative), while the kernel's
+/// products of strains leave the normal range of a double near `1e-300`.
+pub const SERIES_STRAIN: f64 = 1e-100;
+
+/// A point at a tiny axial strain `e1` from the small-stretch series (order 2): `nu(e)`, `lx =
+/// 1 - e nu`, `E_zz(e)`, `Sigma_zz = e E_zz` and the tangent `d(e E_zz)/de`, with the crossover and
+/// the rest from the strains.
+fn from_series<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    e1: f64,
+    reduced: Option<f64>,
+) -> Result<UniaxialPoint, FiberError> {
+    let ser = crate::asymptotic::series::small_stretch_series(law, kernel, 2)?;
+    let poly = |c: &[f64]| c.iter().rev().fold(0.0, |acc, &ck| acc * e1 + ck);
+    let nu = poly(&ser.nu);
+    let dnu: f64 = ser
+        .nu
+        .iter()
+        .enumerate()
+        .skip(1)
+        .map(|(k, &c)| k as f64 * c * e1.powi(k as i32 - 1))
+        .sum();
+    let e2 = -e1 * nu;
+    let x = e2.ln_1p();
+    let e_zz = poly(&ser.e_zz);
+    let tangent: f64 = ser
+        .e_zz
+        .iter()
+        .enumerate()
+        .map(|(k, &c)| (k + 1) as f64 * c * e1.powi(k as i32))
+        .sum();
+    let obs = Observables::of(&Deformation::from_strains(e1, e2));
+    // tan^2 a0 = e1 (2 + e1)/(-e2 (2 + e2)) = (2 + e1)/(nu (2 + e2)): the ratio, not the strains,
+    // which are subnormal here.
+    let alpha0 = ((2.0 + e1) / (nu * (2.0 + e2))).sqrt().atan();
+    let ln_e_zz = e_zz.ln();
+    let ln_sigma = e1.ln() + ln_e_zz;
+    Ok(UniaxialPoint {
+        stretch: 1.0 + e1,
+        reduced,
+        lambda_x: 1.0 + e2,
+        ln_lambda_x: x,
+        k: obs.k,
+        ln_k: obs.ln_k,
+        nu,
+        s: obs.s,
+        rho: obs.rho,
+        ln_rho: obs.ln_rho,
+        fb: buckled_fraction(alpha0),
+        alpha0,
+        sigma_zz: e1 * e_zz,
+        ln_sigma_zz: ln_sigma,
+        e_zz,
+        ln_e_zz,
+        e_tangent: tangent,
+        ln_e_tangent: tangent.ln(),
+        strain: e1,
+        // d ln lx/d lz = (d lx/de)/lx, lx = 1 - e nu.
+        dln_lambda_x: -(nu + e1 * dnu) / (1.0 + e2),
+    })
+}
+
 /// Solve one uniaxial point.
 ///
 /// ```
@@ -154,6 +225,9 @@ pub fn solve_uniaxial<L: FiberLaw>(
     input: Stretch,
 ) -> Result<UniaxialPoint, FiberError> {
     let (e1, reduced, gap) = resolve(law, input)?;
+    if e1 < SERIES_STRAIN {
+        return from_series(law, kernel, e1, reduced);
+    }
     let start = match ln_lateral_start(law, e1)? {
         Some(x) => x,
         None => match (
@@ -375,6 +449,7 @@ pub fn sweep_uniaxial_with_progress<L: FiberLaw>(
             }
         });
         let p = match out.last() {
+            _ if e1 < SERIES_STRAIN => from_series(law, kernel, e1, reduced)?,
             Some(prev) => {
                 let x0 = prev.ln_lambda_x + prev.dln_lambda_x * (e1 - prev.strain);
                 solve_from(law, kernel, e1, reduced, gap, x0)?
