@@ -80,3 +80,43 @@ fn laws_near_eta_one_are_first_order() {
         assert!((slope - 2.0).abs() < 0.03, "{name}: slope {slope}");
     }
 }
+
+/// Below `SMALL_ETA` the closed forms are the corrected `eta -> 0` laws. Just above it the root
+/// finders still work, and agree with the laws to rounding (the laws' error is `O(eta^(4/5))`,
+/// `1e-23` there); below it every `eta` down to the smallest double gives finite, ordered values
+/// (the root finder failed for a third of the etas in `[1e-300, 1e-233]`).
+#[test]
+fn tiny_eta_uses_the_exact_laws() {
+    use fibernet::analytic::eta_laws::{SMALL_ETA, alpha0_c_small_eta, n_small_eta};
+    use fibernet::analytic::{far_field, small_strain};
+    for eta in [SMALL_ETA * 1.5, SMALL_ETA * 10.0, SMALL_ETA * 1e3] {
+        let a = small_strain::alpha0_c(eta).unwrap();
+        assert!(
+            (a / alpha0_c_small_eta(eta) - 1.0).abs() < 4e-15,
+            "alpha0_c at {eta:e}"
+        );
+        let n = far_field::exponent(eta).unwrap();
+        assert!((n / n_small_eta(eta) - 1.0).abs() < 1e-14, "n at {eta:e}");
+    }
+    let mut prev: Option<(f64, f64, f64)> = None;
+    for k in 0..=60 {
+        // eta from 5e-324 up to 1e-30, log-spaced.
+        let eta = (f64::from_bits(1).ln()
+            + (SMALL_ETA.ln() - f64::from_bits(1).ln()) * k as f64 / 60.0)
+            .exp();
+        let eta = eta.max(f64::from_bits(1));
+        let lim = fibernet::analytic::limits::limits(&fibernet::PaperLaw::new(eta, 0.3).unwrap())
+            .unwrap();
+        assert!(
+            lim.nu_c.is_finite() && lim.n > 0.0 && lim.e0_zz > 0.0,
+            "eta {eta:e}: {lim:?}"
+        );
+        if let Some((nu, n, e0)) = prev {
+            assert!(
+                lim.nu_c < nu && lim.n > n && lim.e0_zz > e0,
+                "not monotonic at {eta:e}"
+            );
+        }
+        prev = Some((lim.nu_c, lim.n, lim.e0_zz));
+    }
+}

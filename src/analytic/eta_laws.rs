@@ -21,11 +21,12 @@
 //! n    = 1 - 4 (1 - eta)/(3 pi).
 //! ```
 
+use crate::Number;
 use std::f64::consts::PI;
 
 /// `a*^5 = 45 pi eta/32`: the leading small-strain crossover angle as `eta -> 0`.
-pub fn a_star(eta: f64) -> f64 {
-    (45.0 * PI * eta / 32.0).powf(0.2)
+pub fn a_star<D: Number>(eta: D) -> D {
+    (eta * (45.0 * PI / 32.0)).powf(0.2)
 }
 
 /// `eta -> 0` leading law `nu_c ~ (45 pi eta/32)^(-2/5)` (MODEL.md §7).
@@ -39,14 +40,14 @@ pub fn nu_c_small_eta(eta: f64) -> f64 {
 }
 
 /// `eta -> 0` small-strain crossover angle with its first correction, `a = a*(1 - a*^2/7)`.
-pub fn alpha0_c_small_eta(eta: f64) -> f64 {
+pub fn alpha0_c_small_eta<D: Number>(eta: D) -> D {
     let a = a_star(eta);
-    a * (1.0 - a * a / 7.0)
+    a * (-(a * a) / 7.0 + 1.0)
 }
 
 /// `b*^2` with `b*^5 = 15 pi eta/64`: the leading far-field exponent as `eta -> 0`.
-pub fn b_star2(eta: f64) -> f64 {
-    (15.0 * PI * eta / 64.0).powf(0.4)
+pub fn b_star2<D: Number>(eta: D) -> D {
+    (eta * (15.0 * PI / 64.0)).powf(0.4)
 }
 
 /// `eta -> 0` leading law of the far-field exponent, `n ~ (15 pi eta/64)^(2/5)` (module docs).
@@ -55,10 +56,16 @@ pub fn n_small_eta_leading(eta: f64) -> f64 {
 }
 
 /// `eta -> 0` law of `n` with its first correction, `n ~ b*^2 (1 + 2 b*^2/7)`.
-pub fn n_small_eta(eta: f64) -> f64 {
+pub fn n_small_eta<D: Number>(eta: D) -> D {
     let b2 = b_star2(eta);
-    b2 * (1.0 + 2.0 * b2 / 7.0)
+    b2 * (b2 * (2.0 / 7.0) + 1.0)
 }
+
+/// Below this `eta` the closed forms use the `eta -> 0` laws with their first corrections
+/// instead of a root finder: their relative error is `O(eta^(4/5))`, below `1e-23` here (the
+/// tests check the `4/5` rate and the agreement with the root finder across this point), while
+/// the root finder's residual loses its sign to rounding below `eta ~ 1e-233`.
+pub const SMALL_ETA: f64 = 1e-30;
 
 /// The earlier, incorrect form of `n` as `eta -> 0`, `(3 pi eta/16)^(2/5)` (docs/MODEL.md §7), kept for comparison.
 pub fn n_small_eta_spec_form(eta: f64) -> f64 {

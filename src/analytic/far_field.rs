@@ -39,6 +39,9 @@ pub fn alpha0_far<D: Number>(eta: D) -> Result<D, FiberError> {
     if e.is_nan() || e <= 0.0 || e > 1.0 {
         return Err(FiberError::EtaOutOfRange { eta: e });
     }
+    if e < crate::analytic::eta_laws::SMALL_ETA {
+        return Ok(crate::analytic::eta_laws::n_small_eta(eta).sqrt().atan());
+    }
     let guess = crate::analytic::eta_laws::alpha0_far_start(e);
     let f = |a: f64, with_derivative: bool| {
         if with_derivative {

@@ -141,6 +141,9 @@ fn check_eta(eta: f64) -> Result<(), FiberError> {
 pub fn alpha0_c<D: Number>(eta: D) -> Result<D, FiberError> {
     let e = eta.re();
     check_eta(e)?;
+    if e < crate::analytic::eta_laws::SMALL_ETA {
+        return Ok(crate::analytic::eta_laws::alpha0_c_small_eta(eta));
+    }
     let guess = crate::analytic::eta_laws::alpha0_c_start(e);
     let f = |a: f64, with_derivative: bool| {
         if with_derivative {
