@@ -232,8 +232,16 @@ impl<L: FiberLaw + Clone> Model<L> {
     /// As [`crate::asymptotic::series::small_stretch_series`].
     pub fn series(&self, order: usize) -> Result<SmallStretchSeries, FiberError> {
         let s = small_stretch_series(&self.law, self.kernel, order)?;
-        for v in [&s.nu, &s.lambda_x, &s.rho, &s.e_zz] {
-            not_nan(v.iter().sum(), "the small-stretch series")?;
+        let finite = [&s.nu, &s.lambda_x, &s.rho, &s.e_zz]
+            .iter()
+            .all(|v| v.iter().all(|c| c.is_finite()));
+        if !finite {
+            // The coefficients grow like nu_c^(k+1): for a tiny eta they overflow a double.
+            return Err(FiberError::OutOfRange {
+                name: "order",
+                range: "orders whose coefficients (growing like nu_c^(k+1)) stay in double range for this eta",
+                value: order as f64,
+            });
         }
         Ok(s)
     }

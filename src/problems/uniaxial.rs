@@ -157,7 +157,29 @@ fn from_series<L: FiberLaw>(
     e1: f64,
     reduced: Option<f64>,
 ) -> Result<UniaxialPoint, FiberError> {
-    let ser = crate::asymptotic::series::small_stretch_series(law, kernel, 2)?;
+    let ser = match crate::asymptotic::series::small_stretch_series(law, kernel, 2) {
+        Ok(ser) if ser.nu.iter().chain(&ser.e_zz).all(|c| c.is_finite()) => ser,
+        // For eta below ~1e-100 the higher coefficients (~ nu_c^(k+1)) leave the double range;
+        // the order-0 closed forms are then exact as long as nu_c e1 is below the rounding.
+        _ => {
+            let eta = law.stiffness_ratio();
+            let nu_c = crate::analytic::small_strain::nu_c(eta)?;
+            if nu_c * e1 >= 1e-17 || nu_c.is_nan() {
+                return Err(FiberError::OutOfRange {
+                    name: "strain",
+                    range: "above 1e-100, or small enough that nu_c (lz - 1) < 1e-17, for this eta",
+                    value: e1,
+                });
+            }
+            let e0 = law.small_strain_stiffness().0 * crate::analytic::small_strain::e0_zz(eta)?;
+            crate::asymptotic::series::SmallStretchSeries {
+                nu: vec![nu_c],
+                lambda_x: vec![1.0, -nu_c],
+                rho: vec![1.0, nu_c - 1.0],
+                e_zz: vec![e0],
+            }
+        }
+    };
     let poly = |c: &[f64]| c.iter().rev().fold(0.0, |acc, &ck| acc * e1 + ck);
     let nu = poly(&ser.nu);
     let dnu: f64 = ser
