@@ -31,6 +31,27 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
+/// Every source file of `src/` outside the crate root and the binary, as (path relative to
+/// `src/`, its top-level module, its text). The crate root re-exports the façade; the binary's
+/// CLI only uses `fibernet::`.
+fn library_sources() -> Vec<(PathBuf, String, String)> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = Vec::new();
+    rust_files(&src, &mut files);
+    files
+        .iter()
+        .filter_map(|f| {
+            let rel = f.strip_prefix(&src).unwrap().to_path_buf();
+            let top = rel.components().next()?.as_os_str().to_string_lossy();
+            let top = top.trim_end_matches(".rs").to_string();
+            if matches!(top.as_str(), "lib" | "main" | "cli") {
+                return None;
+            }
+            Some((rel, top, std::fs::read_to_string(f).unwrap()))
+        })
+        .collect()
+}
+
 /// The top-level modules named by `crate::NAME` in `text` (doc comments included: a doc link
 /// upward is an upward dependency of the reader's model too).
 fn named_modules(text: &str) -> Vec<String> {
@@ -51,31 +72,15 @@ fn named_modules(text: &str) -> Vec<String> {
 
 #[test]
 fn no_module_imports_from_a_layer_above_it() {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let mut files = Vec::new();
-    rust_files(&src, &mut files);
     let mut violations = Vec::new();
     let mut checked = 0;
-    for f in &files {
-        let rel = f.strip_prefix(&src).unwrap();
-        let top = rel
-            .components()
-            .next()
-            .unwrap()
-            .as_os_str()
-            .to_string_lossy();
-        let top = top.trim_end_matches(".rs").to_string();
-        if top == "lib" || top == "main" || top == "cli" {
-            // The crate root re-exports the façade; the binary's CLI only uses `fibernet::`.
-            continue;
-        }
+    for (rel, top, text) in library_sources() {
         let own = layer_of(&top).unwrap_or_else(|| {
             panic!(
                 "{} is in no layer: add it to LAYERS and ARCHITECTURE.md",
                 rel.display()
             )
         });
-        let text = std::fs::read_to_string(f).unwrap();
         for m in named_modules(&text) {
             checked += 1;
             match layer_of(&m) {
@@ -135,23 +140,8 @@ fn root_reexport_layer(name: &str) -> Option<usize> {
 #[test]
 fn top_level_modules_form_no_cycle() {
     use std::collections::{BTreeMap, BTreeSet};
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let mut files = Vec::new();
-    rust_files(&src, &mut files);
     let mut graph: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
-    for f in &files {
-        let rel = f.strip_prefix(&src).unwrap();
-        let top = rel
-            .components()
-            .next()
-            .unwrap()
-            .as_os_str()
-            .to_string_lossy();
-        let top = top.trim_end_matches(".rs").to_string();
-        if matches!(top.as_str(), "lib" | "main" | "cli") {
-            continue;
-        }
-        let text = std::fs::read_to_string(f).unwrap();
+    for (_, top, text) in library_sources() {
         let deps = graph.entry(top.clone()).or_default();
         for m in named_modules(&text) {
             if m != top && layer_of(&m).is_some() && m != "Number" {
