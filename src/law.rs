@@ -323,12 +323,9 @@ pub enum Law {
 }
 
 impl Law {
-    /// Buckling ratio `c(0-)/c(0+)`.
+    /// Buckling ratio `c(0-)/c(0+)` ([`FiberLaw::stiffness_ratio`]).
     pub fn eta(&self) -> f64 {
-        match self {
-            Law::Paper(l) => l.eta(),
-            Law::Linear(_) => 1.0,
-        }
+        self.stiffness_ratio()
     }
     /// Limiting strain (`inf` without a lock).
     pub fn eps_star(&self) -> f64 {

@@ -24,7 +24,6 @@
 //! vanishes, is `rho/rho0 - 1 ~ (n^2 - n + 1 - h) (u/R)^2 ~ R^-4` (MODEL.md §6).
 
 use crate::analytic::far_field::exponent;
-use crate::asymptotic::small_strain::effective_eta;
 use crate::error::FiberError;
 use crate::kernel::stress::{Kernel, stress};
 use crate::kinematics::Deformation;
@@ -96,7 +95,7 @@ impl FarFieldCurve {
 /// # Errors
 /// [`FiberError::EtaOutOfRange`] for a law whose stiffness ratio is outside `(0, 1]`.
 pub fn far_field_curve<L: FiberLaw>(law: &L, kernel: Kernel) -> Result<FarFieldCurve, FiberError> {
-    let n = exponent(effective_eta(law))?;
+    let n = exponent(law.stiffness_ratio())?;
     let (g0, d0) = g_at_zero(law, kernel, n, 0.0)?;
     let (_, d1) = g_at_zero(law, kernel, n, 1.0)?;
     let beta = d1 - d0;

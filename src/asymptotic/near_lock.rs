@@ -19,7 +19,6 @@
 //! `D = -(L/eta) K0 - L S0 + ln(4 c0/(1 + s0)) - (1 - s0) + ln L`, and
 //! `ln k = ln lz - ln lx = C delta^(-1/2) + (ln L - D) + o(1)`.
 
-use crate::asymptotic::small_strain::effective_eta;
 use crate::error::FiberError;
 use crate::law::FiberLaw;
 use crate::numeric::quadrature::gauss_legendre;
@@ -83,7 +82,7 @@ pub fn near_lock<L: FiberLaw>(law: &L) -> Result<NearLock, FiberError> {
             what: "the near-lock law needs a linear buckled branch",
         });
     }
-    let eta = effective_eta(law);
+    let eta = law.stiffness_ratio();
     let big_l = 1.0 + es;
     let c0 = 1.0 / big_l;
     let a0 = (es * (2.0 + es)).sqrt().atan(); // arccos(1/L)

@@ -16,7 +16,6 @@
 
 use crate::Number;
 use crate::analytic::small_strain::nu_c;
-use crate::asymptotic::small_strain::effective_eta;
 use crate::error::FiberError;
 use crate::kernel::stress::{Kernel, reduced_integrals};
 use crate::kinematics::Deformation;
@@ -57,7 +56,7 @@ fn series_n<L: FiberLaw, const N: usize>(
     kernel: Kernel,
     order: usize,
 ) -> Result<SmallStretchSeries, FiberError> {
-    let nu0 = nu_c(effective_eta(law))?;
+    let nu0 = nu_c(law.stiffness_ratio())?;
     // G_nu(0, nu_c) by a dual number.
     let (_, g_nu) = first_derivative(
         |nu: Dual64| {

@@ -260,7 +260,7 @@ pub fn solve_uniaxial<L: FiberLaw>(
                 nl.ln_lateral(gap.unwrap_or(es - e1)).min(-0.5)
             }
             (Some(es), _) => {
-                let eta = crate::asymptotic::small_strain::effective_eta(law);
+                let eta = law.stiffness_ratio();
                 ln_lateral_near_lock(
                     es,
                     law.lock_residue().unwrap_or(es.powi(3)),

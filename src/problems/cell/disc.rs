@@ -4,7 +4,6 @@ use super::fields::{Track, fields_from, grid, sample_points};
 use super::flow::Flow;
 use super::{CellLoad, CellOptions, CellSolution};
 use crate::analytic::far_field;
-use crate::asymptotic::small_strain::effective_eta;
 use crate::error::FiberError;
 use crate::law::FiberLaw;
 use crate::numeric::roots::{Tolerance, newton_in_bracket};
@@ -45,7 +44,7 @@ pub(super) fn solve_bounded<L: FiberLaw>(
     };
     // Start from the linear anisotropic annulus with the far-field cone:
     // u = a R^-n + b R^n, u(R_out) = 0, u(Rc) = -uc  =>  er(R_out) = 2 n uc R_out^(-n-1)/(1 - R_out^(-2n)).
-    let n = far_field::exponent(effective_eta(flow.law))?;
+    let n = far_field::exponent(flow.law.stiffness_ratio())?;
     let uc_guess = match load {
         CellLoad::Contraction(u) => u,
         CellLoad::Traction(t) => (3.0 * t).min(0.5),
