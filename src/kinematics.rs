@@ -10,6 +10,12 @@ use crate::error::FiberError;
 use crate::law::FiberLaw;
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI};
 
+/// The largest principal strain the stress integrals accept. At a stretch `l` the buckled fibers
+/// fill the cone `|cos a| < 1/l`; above `1e15` that cone is a few ulps of the angle wide and the
+/// crossover can no longer be resolved in double precision (the uniaxial solver stops finding a
+/// sign change near `2^52`; `1e15` keeps a margin). Such stretches are refused with this reason.
+pub const MAX_STRAIN: f64 = 1e15;
+
 /// A diagonal deformation `F = diag(l1, l2)` carried through its strains `e_i = l_i - 1`, with
 /// `ln l2` beside them when `l2` is too small for `1 + e2` to hold its digits.
 ///
@@ -168,6 +174,13 @@ impl<D: Number> Deformation<D> {
             return Err(FiberError::NotFinite {
                 name: "l2",
                 value: e2 + 1.0,
+            });
+        }
+        if e1.max(e2) > MAX_STRAIN {
+            return Err(FiberError::OutOfRange {
+                name: if e1 > e2 { "l1" } else { "l2" },
+                range: "(0, 1e15]: above it the buckled cone |cos a| < 1/l is narrower than the double resolution of the angle",
+                value: 1.0 + e1.max(e2),
             });
         }
         if e1 <= -1.0 {

@@ -79,6 +79,20 @@ pub trait FiberLaw {
         None
     }
 
+    /// The same kind of law with its strain scale multiplied by `factor`: the law `T_f` with
+    /// `T_f(e) = factor T(e/factor)` (for a law with a lock, the lock strain times `factor`, the
+    /// stiffnesses unchanged). At strains far below one, where the kinematics is linear, a
+    /// deformation of the law `T` with strains `e` has the stresses of the law `T_f` at strains
+    /// `factor e`, divided by `factor`: the uniaxial solver uses that to answer strains below the
+    /// range its kernel resolves. `None` (the default) when the law cannot be rescaled.
+    fn rescaled(&self, factor: f64) -> Option<Self>
+    where
+        Self: Sized,
+    {
+        let _ = factor;
+        None
+    }
+
     /// Tension on the taut branch, `e >= 0`: `e` times [`FiberLaw::taut_ratio`].
     fn taut_tension<D: Number>(&self, e: D) -> D {
         let gap = self.lock().map(|l| -e + l.strain);
@@ -286,6 +300,11 @@ impl FiberLaw for PaperLaw {
     fn buckled_linear_stiffness(&self) -> Option<f64> {
         Some(self.eta)
     }
+
+    fn rescaled(&self, factor: f64) -> Option<Self> {
+        // f T(e/f) = e/(1 - e/(f eps*))^2: the same eta with the lock at f eps*.
+        PaperLaw::new(self.eta, self.eps_star * factor).ok()
+    }
 }
 
 /// The material-linear law `T = e` on both branches, as a separate implementation of
@@ -308,6 +327,9 @@ impl FiberLaw for LinearLaw {
     }
     fn buckled_linear_stiffness(&self) -> Option<f64> {
         Some(1.0)
+    }
+    fn rescaled(&self, _factor: f64) -> Option<Self> {
+        Some(LinearLaw)
     }
 }
 
@@ -371,6 +393,12 @@ impl FiberLaw for Law {
     }
     fn buckled_linear_stiffness(&self) -> Option<f64> {
         forward!(self, l => l.buckled_linear_stiffness())
+    }
+    fn rescaled(&self, factor: f64) -> Option<Self> {
+        match self {
+            Law::Paper(l) => l.rescaled(factor).map(Law::Paper),
+            Law::Linear(l) => l.rescaled(factor).map(Law::Linear),
+        }
     }
 }
 

@@ -131,7 +131,7 @@ fn sweeps_in_json_and_csv() {
     assert_eq!(code, 0);
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(lines.len(), 8);
-    assert!(lines[0].starts_with("stretch,reduced,lambda_x"));
+    assert!(lines[0].starts_with("stretch,strain,reduced,lambda_x"));
 }
 
 #[test]

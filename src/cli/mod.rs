@@ -537,12 +537,18 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
                 }
             }
         })?;
+        if format == Format::Table {
+            out.push_str(&output::uniaxial_table_title(model.law(), model.kernel()));
+        }
         out.push_str(&output::render_list(
             &pts,
             format,
             "points",
             output::uniaxial_table_column,
         ));
+        if format == Format::Table {
+            out.push_str(output::UNIAXIAL_LEGEND);
+        }
         return Ok(());
     }
     let input = match (args.stretch, args.reduced) {

@@ -151,10 +151,37 @@ pub fn columns_to_rows(cols: &Map<String, Value>) -> Vec<Map<String, Value>> {
         .collect()
 }
 
-/// The readable columns of a uniaxial table (CSV and JSON carry them all).
+/// The readable columns of a uniaxial table (CSV and JSON carry them all). The table shows the
+/// axial strain `lz - 1` rather than `lz`, which reads `1.0` at tiny strains.
 pub fn uniaxial_table_column(key: &str) -> bool {
-    !key.starts_with("ln_") && !matches!(key, "alpha0" | "e_zz" | "strain" | "dln_lambda_x")
+    !key.starts_with("ln_") && !matches!(key, "alpha0" | "e_zz" | "stretch" | "dln_lambda_x")
 }
+
+/// The line above a uniaxial table: the problem and the law it was solved for.
+pub fn uniaxial_table_title(law: &fibernet::Law, kernel: fibernet::Kernel) -> String {
+    let kernel = match kernel {
+        fibernet::Kernel::Virial => "virial",
+        fibernet::Kernel::Unit => "unit",
+    };
+    let (eta, es) = (law.eta(), law.eps_star());
+    let law = if eta == 1.0 && es.is_infinite() {
+        "linear law (eta = 1, eps* = inf)".to_string()
+    } else {
+        format!("paper law, eta = {eta}, eps* = {es}")
+    };
+    format!("# uniaxial stretch: {law}, {kernel} kernel\n")
+}
+
+/// The legend below a uniaxial table.
+pub const UNIAXIAL_LEGEND: &str = "\
+# strain    axial strain lz - 1 (lz: axial stretch)
+# reduced   (lz - 1)/eps*, from 0 (unstretched) to 1 (the lock); null without a lock
+# lambda_x  lateral stretch; k = lz/lambda_x; nu = (1 - lambda_x)/(lz - 1), the Poisson ratio
+# s         nematic order (k - 1)/(k + 1); rho: density over the reference density
+# fb        fraction of buckled fibers; sigma_zz: axial stress, e_tangent: d sigma_zz/d lz
+# All quantities are dimensionless; stresses are in units of rho0 c0 (fiber density times the
+# small-strain fiber stiffness). null: outside the double range (--json gives its logarithm).
+";
 
 /// A list of results in any format.
 pub fn render_list<T: Serialize>(

@@ -210,8 +210,11 @@ fn reduced_integrals_ordered<L: FiberLaw, D: Number>(
 enum Map {
     Plain,
     Sinh(f64),
-    /// Plain, in two panels split at this angle (a singularity near the far end).
-    Split(f64),
+    /// Plain, in panels graded geometrically toward the far end, where a singularity sits at
+    /// distance `d` (this value) from the interval: the panel next to it has width `3 d` and each
+    /// next one is 4 times wider, so every panel sees the singularity at 2/3 of its half-width
+    /// and the rule converges at the same rate on all of them.
+    Graded(f64),
 }
 
 /// Gauss–Legendre quadrature over an angle `theta` in `[0, len]`, handing `f` the values
@@ -240,10 +243,17 @@ fn tan_half_panel<D: Number>(t_lo: D, t_hi: D, f: &mut impl FnMut(D, D, D)) {
 fn for_each_node<D: Number>(len: D, map: Map, mut f: impl FnMut(D, D, D)) {
     match map {
         Map::Plain => tan_half_panel(D::zero(), (len * 0.5).tan(), &mut f),
-        Map::Split(at) => {
-            let t_at = D::from((0.5 * at).tan());
-            tan_half_panel(D::zero(), t_at, &mut f);
-            tan_half_panel(t_at, (len * 0.5).tan(), &mut f);
+        Map::Graded(d) => {
+            let len_r = len.re();
+            let mut hi = (len * 0.5).tan();
+            let mut width = 3.0 * d;
+            while width < len_r {
+                let lo = D::from((0.5 * (len_r - width)).tan());
+                tan_half_panel(lo, hi, &mut f);
+                hi = lo;
+                width *= 4.0;
+            }
+            tan_half_panel(D::zero(), hi, &mut f);
         }
         Map::Sinh(c) => {
             // The layer sits at theta = i c, i.e. t = tan(theta/2) = i tanh(c/2): map
@@ -302,11 +312,11 @@ fn taut_side<L: FiberLaw, D: Number>(
     }
     if matches!(map, Map::Plain) {
         // The branch point of |m| at a = pi/2 + i atanh(l2/l1) near the end of [0, a0] (large
-        // l1 without a lock): a second panel next to it.
+        // l1 without a lock): panels graded toward it.
         let a0r = a0.re();
         let d = (FRAC_PI_2 - a0r).hypot((def.l2.re() / l1.re()).min(0.999_999).atanh());
         if d < 0.3 * a0r {
-            map = Map::Split(a0r - 3.0 * d);
+            map = Map::Graded(d);
         }
     }
     let gap0 = lock.map(|es| def.gap1.unwrap_or_else(|| -def.e1 + es));

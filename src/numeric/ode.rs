@@ -97,12 +97,17 @@ pub enum OdeEnd {
     Failed(FiberError),
 }
 
+/// The step budget of one integration. The cell's flows take at most a few hundred steps
+/// (about 400 for a disc of radius `1e12`); an integration that needs more is near a
+/// singularity it cannot resolve in time, and is refused within a fraction of a second instead.
+pub const MAX_STEPS: u32 = 1500;
+
 /// Integrate `dy/ds = f(y)` from `(s0, y0)` toward `s1` (either direction), returning every
 /// accepted step and how the integration ended.
 ///
 /// # Errors
-/// [`FiberError::NoConvergence`] when the integrator itself gives up (step size underflow, too
-/// many steps); errors of the right-hand side are not errors here but [`OdeEnd::Failed`], so that
+/// [`FiberError::NoConvergence`] when the integrator itself gives up (step size underflow);
+/// [`FiberError::Unsupported`] beyond the step budget [`MAX_STEPS`]; errors of the right-hand side are not errors here but [`OdeEnd::Failed`], so that
 /// the caller decides what they mean (the bounded-disc shooting treats a locked fiber as "past
 /// the load").
 pub fn integrate<R: OdeRhs<N>, const N: usize>(
@@ -119,7 +124,10 @@ pub fn integrate<R: OdeRhs<N>, const N: usize>(
         error: &error,
         stop,
     };
-    let mut solver = Dop853::new(
+    // The defaults of `Dop853::new` (safety 0.9, beta 0, step factors in [1/3, 6], no step
+    // bound, the initial step chosen by the solver, stiffness test every 1000 steps), with the
+    // step budget `MAX_STEPS` in place of 100000.
+    let mut solver = Dop853::from_param(
         adapter,
         s0,
         s1,
@@ -127,8 +135,16 @@ pub fn integrate<R: OdeRhs<N>, const N: usize>(
         SVector::<f64, N>::from(y0),
         tol.rtol,
         tol.atol,
+        0.9,
+        0.0,
+        0.333,
+        6.0,
+        s1 - s0,
+        0.0,
+        MAX_STEPS,
+        1000,
+        OutputType::Sparse,
     );
-    solver.set_output(OutputType::Sparse);
     let res = solver.integrate();
     let (xs, ys) = solver.results().get();
     let traj = Trajectory {
@@ -141,6 +157,15 @@ pub fn integrate<R: OdeRhs<N>, const N: usize>(
         return Ok((traj, OdeEnd::Failed(e)));
     }
     if let Err(e) = res {
+        if let ode_solvers::dop_shared::IntegrationError::MaxNumStepReached { .. } = e {
+            // Not a failure to converge that a caller may take for "past the load": the
+            // problem is out of reach at this tolerance, and the whole solve is refused.
+            return Err(FiberError::Unsupported {
+                what: "a solution that the ODE integrator cannot follow within its step budget \
+                       (MAX_STEPS = 1500): a deformation too extreme at the tolerance, such as a \
+                       hoop stretch near 0 at the cell",
+            });
+        }
         return Err(FiberError::NoConvergence {
             solver: "ODE integrator",
             reason: e.to_string(),

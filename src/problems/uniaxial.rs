@@ -19,7 +19,7 @@ use crate::Number;
 use crate::asymptotic::small_strain::ln_lateral_start;
 use crate::error::FiberError;
 use crate::kernel::stress::{Kernel, reduced_integrals};
-use crate::kinematics::{Deformation, buckled_fraction, poisson_ratio};
+use crate::kinematics::{Deformation, MAX_STRAIN, buckled_fraction, poisson_ratio};
 use crate::law::FiberLaw;
 use crate::numeric::roots::{Ad, GenericResidual, Residual, Tolerance, newton_in_bracket};
 use crate::observables::Observables;
@@ -46,6 +46,8 @@ pub enum Stretch {
 pub struct UniaxialPoint {
     /// Axial stretch `lz`.
     pub stretch: f64,
+    /// Axial strain `lz - 1`, carried exactly.
+    pub strain: f64,
     /// Reduced stretch `(lz - 1)/eps*` (`None` without a lock).
     pub reduced: Option<f64>,
     /// Lateral stretch `lx` (`0` where it underflows).
@@ -86,8 +88,6 @@ pub struct UniaxialPoint {
     pub e_tangent: f64,
     /// `ln(dSigma_zz/dlz)`.
     pub ln_e_tangent: f64,
-    /// Axial strain `lz - 1`, carried exactly.
-    pub strain: f64,
     /// Path derivative `d ln lx / d lz` (the continuation predictor).
     pub dln_lambda_x: f64,
 }
@@ -106,6 +106,13 @@ fn resolve<L: FiberLaw>(
             if x.is_nan() || x <= 0.0 || x >= 1.0 {
                 return Err(FiberError::ReducedOutOfRange { reduced: x });
             }
+            if es * x > MAX_STRAIN {
+                return Err(FiberError::OutOfRange {
+                    name: "reduced",
+                    range: "(0, 1) with the strain eps* X at most 1e15 (above it the buckled cone |cos a| < 1/lz is narrower than the double resolution of the angle)",
+                    value: x,
+                });
+            }
             if es * x == 0.0 {
                 return Err(FiberError::OutOfRange {
                     name: "reduced",
@@ -115,6 +122,8 @@ fn resolve<L: FiberLaw>(
             }
             Ok((es * x, Some(x), Some(es * (1.0 - x))))
         }
+        Stretch::Axial(l) if l - 1.0 > MAX_STRAIN && l < upper => Err(beyond_max_strain(l)),
+        Stretch::Strain(e) if e > MAX_STRAIN && e + 1.0 < upper => Err(beyond_max_strain(e + 1.0)),
         Stretch::Axial(l) => {
             if l.is_nan() || l <= 1.0 || l >= upper || l.is_infinite() {
                 return Err(FiberError::StretchOutOfRange { stretch: l, upper });
@@ -137,39 +146,127 @@ fn resolve<L: FiberLaw>(
     }
 }
 
+fn beyond_max_strain(stretch: f64) -> FiberError {
+    FiberError::OutOfRange {
+        name: "stretch",
+        range: "(1, 1 + min(eps*, 1e15)): above 1e15 the buckled cone |cos a| < 1/lz is narrower than the double resolution of the angle",
+        value: stretch,
+    }
+}
+
 /// Leading near-lock estimate of `ln lx` (module docs), for a law with a lock but without the
 /// full near-lock law (the unit kernel, a nonlinear buckled branch).
 fn ln_lateral_near_lock(eps_star: f64, residue: f64, eta: f64, delta: f64) -> f64 {
     -crate::asymptotic::near_lock::leading_coefficient(eps_star, residue, eta) / delta.sqrt()
 }
 
-/// Below this axial strain a point is answered from the small-stretch series: there the series
-/// is exact to the last bit (its next term is below `1e-200` relative), while the kernel's
-/// products of strains leave the normal range of a double near `1e-300`.
+/// Below this axial strain a point is answered from the small-stretch series where that series
+/// has converged to the last bit (its first omitted term below `1e-17` relative); otherwise from the
+/// kernel (down to [`DIRECT_STRAIN`]) or from the rescaled law ([`tiny_strain_point`]).
 pub const SERIES_STRAIN: f64 = 1e-100;
 
-/// A point at a tiny axial strain `e1` from the small-stretch series (order 2): `nu(e)`, `lx =
+/// The smallest axial strain the kernel is asked to resolve directly: below it the products of
+/// strains in the integrands approach the subnormal range of a double.
+pub const DIRECT_STRAIN: f64 = 1e-200;
+
+/// The relative size of the first omitted series term below which the series is taken as exact.
+const SERIES_EXACT: f64 = 1e-17;
+
+/// A point at an axial strain `e1 < SERIES_STRAIN`: from the series where it is exact; else by the
+/// kernel where it resolves the strain; else, for a law that can be rescaled
+/// ([`FiberLaw::rescaled`]), from the same reduced point of the law with every strain scaled up
+/// to [`DIRECT_STRAIN`]: the kinematics is linear there to `1e-200`, so the stresses scale with the
+/// strains and `nu`, `fb`, `E_zz` and the tangent are unchanged (module docs).
+fn tiny_strain_point<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    e1: f64,
+    reduced: Option<f64>,
+    gap: Option<f64>,
+) -> Result<UniaxialPoint, FiberError> {
+    if let Some(p) = from_series(law, kernel, e1, reduced)? {
+        return Ok(p);
+    }
+    if e1 >= DIRECT_STRAIN {
+        let start = ln_lateral_start(law, e1)?.unwrap_or(-0.5);
+        return solve_from(law, kernel, e1, reduced, gap, start);
+    }
+    let f = DIRECT_STRAIN / e1;
+    let Some(scaled) = law.rescaled(f) else {
+        return Err(FiberError::OutOfRange {
+            name: "strain",
+            range: "above 1e-200, or where the small-stretch series is exact, for this law",
+            value: e1,
+        });
+    };
+    let (e1s, gaps) = match (reduced, scaled.lock_strain()) {
+        (Some(x), Some(es)) => (es * x, Some(es * (1.0 - x))),
+        _ => (e1 * f, gap.map(|g| g * f)),
+    };
+    let start = ln_lateral_start(&scaled, e1s)?.unwrap_or(-0.5);
+    let p = solve_from(&scaled, kernel, e1s, reduced, gaps, start)?;
+    if p.ln_lambda_x.abs() > 1e-150 {
+        // The lateral strain is not small at the scaled point: the kinematics is not linear.
+        return Err(FiberError::OutOfRange {
+            name: "strain",
+            range: "above 1e-200, or where the lateral strain nu (lz - 1) stays below 1e-150",
+            value: e1,
+        });
+    }
+    let x = p.ln_lambda_x / f;
+    let obs = Observables::of(&Deformation::from_strain_and_log_stretch(e1, x));
+    let ln_f = f.ln();
+    Ok(UniaxialPoint {
+        stretch: 1.0 + e1,
+        reduced,
+        lambda_x: x.exp(),
+        ln_lambda_x: x,
+        k: obs.k,
+        ln_k: obs.ln_k,
+        nu: p.nu,
+        s: obs.s,
+        rho: obs.rho,
+        ln_rho: obs.ln_rho,
+        fb: p.fb,
+        alpha0: p.alpha0,
+        sigma_zz: p.sigma_zz / f,
+        ln_sigma_zz: p.ln_sigma_zz - ln_f,
+        e_zz: p.e_zz,
+        ln_e_zz: p.ln_e_zz,
+        e_tangent: p.e_tangent,
+        ln_e_tangent: p.ln_e_tangent,
+        strain: e1,
+        dln_lambda_x: p.dln_lambda_x,
+    })
+}
+
+/// A point at a tiny axial strain `e1` from the small-stretch series (order 3): `nu(e)`, `lx =
 /// 1 - e nu`, `E_zz(e)`, `Sigma_zz = e E_zz` and the tangent `d(e E_zz)/de`, with the crossover and
-/// the rest from the strains.
+/// the rest from the strains. `None` when the series has not converged to the last bit at `e1`
+/// (a lock strain not far above `e1`, or a tiny `eta`, whose coefficients grow like `nu_c^k`).
 fn from_series<L: FiberLaw>(
     law: &L,
     kernel: Kernel,
     e1: f64,
     reduced: Option<f64>,
-) -> Result<UniaxialPoint, FiberError> {
-    let ser = match crate::asymptotic::series::small_stretch_series(law, kernel, 2) {
-        Ok(ser) if ser.nu.iter().chain(&ser.e_zz).all(|c| c.is_finite()) => ser,
+) -> Result<Option<UniaxialPoint>, FiberError> {
+    let exact = |c: &[f64]| {
+        let last = c.len() - 1;
+        c.iter().all(|v| v.is_finite())
+            && (c[last] * e1.powi(last as i32)).abs() <= SERIES_EXACT * c[0].abs()
+    };
+    let ser = match crate::asymptotic::series::small_stretch_series(law, kernel, 3) {
+        Ok(ser) if exact(&ser.nu) && exact(&ser.e_zz) => ser,
+        Ok(ser) if ser.nu.iter().chain(&ser.e_zz).all(|c| c.is_finite()) => return Ok(None),
         // For eta below ~1e-100 the higher coefficients (~ nu_c^(k+1)) leave the double range;
-        // the order-0 closed forms are then exact as long as nu_c e1 is below the rounding.
+        // the order-0 closed forms are then exact as long as nu_c e1 and e1/eps* are below the
+        // rounding.
         _ => {
             let eta = law.stiffness_ratio();
             let nu_c = crate::analytic::small_strain::nu_c(eta)?;
-            if nu_c * e1 >= 1e-17 || nu_c.is_nan() {
-                return Err(FiberError::OutOfRange {
-                    name: "strain",
-                    range: "above 1e-100, or small enough that nu_c (lz - 1) < 1e-17, for this eta",
-                    value: e1,
-                });
+            let lock_ok = law.lock_strain().is_none_or(|es| e1 < SERIES_EXACT * es);
+            if nu_c * e1 >= SERIES_EXACT || nu_c.is_nan() || !lock_ok {
+                return Ok(None);
             }
             let e0 = law.small_strain_stiffness().0 * crate::analytic::small_strain::e0_zz(eta)?;
             crate::asymptotic::series::SmallStretchSeries {
@@ -204,7 +301,7 @@ fn from_series<L: FiberLaw>(
     let alpha0 = ((2.0 + e1) / (nu * (2.0 + e2))).sqrt().atan();
     let ln_e_zz = e_zz.ln();
     let ln_sigma = e1.ln() + ln_e_zz;
-    Ok(UniaxialPoint {
+    Ok(Some(UniaxialPoint {
         stretch: 1.0 + e1,
         reduced,
         lambda_x: 1.0 + e2,
@@ -226,7 +323,7 @@ fn from_series<L: FiberLaw>(
         strain: e1,
         // d ln lx/d lz = (d lx/de)/lx, lx = 1 - e nu.
         dln_lambda_x: -(nu + e1 * dnu) / (1.0 + e2),
-    })
+    }))
 }
 
 /// Solve one uniaxial point.
@@ -248,7 +345,7 @@ pub fn solve_uniaxial<L: FiberLaw>(
 ) -> Result<UniaxialPoint, FiberError> {
     let (e1, reduced, gap) = resolve(law, input)?;
     if e1 < SERIES_STRAIN {
-        return from_series(law, kernel, e1, reduced);
+        return tiny_strain_point(law, kernel, e1, reduced, gap);
     }
     let start = match ln_lateral_start(law, e1)? {
         Some(x) => x,
@@ -471,7 +568,7 @@ pub fn sweep_uniaxial_with_progress<L: FiberLaw>(
             }
         });
         let p = match out.last() {
-            _ if e1 < SERIES_STRAIN => from_series(law, kernel, e1, reduced)?,
+            _ if e1 < SERIES_STRAIN => tiny_strain_point(law, kernel, e1, reduced, gap)?,
             Some(prev) => {
                 let x0 = prev.ln_lambda_x + prev.dln_lambda_x * (e1 - prev.strain);
                 solve_from(law, kernel, e1, reduced, gap, x0)?

@@ -16,11 +16,15 @@ pub(super) fn solve_bounded<L: FiberLaw>(
     opts: &CellOptions,
 ) -> Result<CellSolution, FiberError> {
     let s_out = r_out.ln();
-    // Integrate (ep, er, dep/dsigma, der/dsigma) from s_out to 0.
+    // Integrate (ep, er, dep/dsigma, der/dsigma) from s_out to 0. The variational part is
+    // carried as the derivative in ln sigma (sigma d/dsigma), on the scale of the state itself:
+    // the integrator has one absolute tolerance, and a variational part 1/sigma times larger
+    // than the state drove its first step to underflow for small slopes.
     let shoot = |sigma: f64| -> Result<[f64; 4], FiberError> {
         // ep starts at exactly 0: an absolute tolerance on the scale of the solution is needed.
         let atol = opts.rtol * sigma * 1e-3;
-        flow.variational_to(s_out, 0.0, [0.0, sigma, 0.0, 1.0], atol, opts.rtol)
+        let y = flow.variational_to(s_out, 0.0, [0.0, sigma, 0.0, sigma], atol, opts.rtol)?;
+        Ok([y[0], y[1], y[2] / sigma, y[3] / sigma])
     };
     // Value-only residual on the 2-state flow (cheaper); Err means the shot failed (a fiber
     // locks, or r <= 0 before the cell), which only happens past the load.
@@ -49,7 +53,9 @@ pub(super) fn solve_bounded<L: FiberLaw>(
         CellLoad::Contraction(u) => u,
         CellLoad::Traction(t) => (3.0 * t).min(0.5),
     };
-    let sigma0 = 2.0 * n * uc_guess * r_out.powf(-n - 1.0) / (1.0 - r_out.powf(-2.0 * n));
+    // 1 - R_out^(-2n) as -expm1(-2 n ln R_out): n is ~eta^(1/5)/... for a tiny eta, and the
+    // difference would round to 0 (the limit n -> 0 is uc/(R_out ln R_out)).
+    let sigma0 = 2.0 * n * uc_guess * r_out.powf(-n - 1.0) / -(-2.0 * n * s_out).exp_m1();
     // Bracket around the start by factors of 1.5; a failed shot counts as "past the load".
     let past = |sigma: f64| -> Result<(bool, f64), FiberError> {
         match value(sigma) {
@@ -103,7 +109,7 @@ pub(super) fn solve_bounded<L: FiberLaw>(
     if !(glo < 0.0 && ghi >= 0.0) {
         return Err(FiberError::NoConvergence {
             solver: "cell (bounded disc)",
-            reason: "no outer slope reaches the load at the cell (a fiber locks first?)".into(),
+            reason: "the load is not reached: every outer slope that gets to the cell has a fiber at its lock or the cell boundary collapsing first".into(),
         });
     }
     let x0 = lo - glo * (hi - lo) / (ghi - glo);
@@ -122,7 +128,11 @@ pub(super) fn solve_bounded<L: FiberLaw>(
         },
         "cell (bounded disc)",
     )?;
-    let y = shoot(sigma)?;
+    let mut y = shoot(sigma)?;
+    if let CellLoad::Contraction(u) = load {
+        // The cell condition ep(Rc) = -uc holds to the shooting tolerance: state it exactly.
+        y[0] = -u;
+    }
     let bnd = flow.point(1.0, y[0], y[1])?;
     // Here s = ln(R/Rc) itself: the cell is at s = 0, the start at s_out.
     let track = Track {
@@ -144,5 +154,6 @@ pub(super) fn solve_bounded<L: FiberLaw>(
         amplitude: None,
         fields,
         track,
+        scale: 1.0,
     })
 }

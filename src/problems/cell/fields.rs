@@ -22,6 +22,10 @@ pub(super) fn grid(opts: &CellOptions) -> Vec<f64> {
         .map(|i| {
             if m == 1 {
                 0.0
+            } else if i == m - 1 {
+                // Exactly: `ln_max (m-1)/(m-1)` can round below it, a step of one ulp from the
+                // start of a bounded disc's trajectory.
+                ln_max
             } else {
                 ln_max * i as f64 / (m - 1) as f64
             }
@@ -52,7 +56,8 @@ pub(super) fn sample_points<L: FiberLaw>(
                 value: ln_r[i].exp(),
             });
         }
-        if target < s {
+        // A target within rounding of the current point is that point (no step of an ulp).
+        if target < s - 1e-13 * (1.0 + s.abs()) {
             y = flow.flow_to(s, target, y, track.rtol)?;
             s = target;
         }

@@ -141,6 +141,20 @@ pub struct CellPoint {
 }
 
 impl CellPoint {
+    /// The point with its strains and stresses multiplied by `g` (the linear response).
+    fn scaled(self, g: f64) -> Self {
+        if g == 1.0 {
+            return self;
+        }
+        Self {
+            ep: self.ep * g,
+            er: self.er * g,
+            sigma_rr: self.sigma_rr * g,
+            sigma_pp: self.sigma_pp * g,
+            ..self
+        }
+    }
+
     /// `k`, `S`, `rho`, `fb` of the local deformation `diag(lr, lp)`.
     pub fn observables(&self) -> Observables {
         Observables::from_strains(self.er, self.ep)
@@ -163,6 +177,9 @@ pub struct CellSolution {
     /// Field samples (empty unless requested).
     pub fields: CellFields,
     track: Track,
+    /// The factor the strains and stresses of the integrated trajectory are multiplied by: `1`,
+    /// or below `1` for a load under [`TINY_LOAD`] (solved at that load and scaled, module docs).
+    scale: f64,
 }
 
 /// The serialized form of a [`CellSolution`]: the boundary values under their names, then the
@@ -222,11 +239,20 @@ impl CellSolution {
         radii: &[f64],
     ) -> Result<CellFields, FiberError> {
         let ln_r: Vec<f64> = radii.iter().map(|r| r.ln()).collect();
-        Ok(fields_from(&sample_points(
-            Flow::new(law, kernel),
-            &self.track,
-            &ln_r,
-        )?))
+        self.fields_on(Flow::new(law, kernel), &ln_r)
+    }
+
+    /// The fields at `ln(R/Rc)` for each value of `ln_r`, scaled as the solution is.
+    fn fields_on<L: FiberLaw>(
+        &self,
+        flow: Flow<'_, L>,
+        ln_r: &[f64],
+    ) -> Result<CellFields, FiberError> {
+        let pts: Vec<CellPoint> = sample_points(flow, &self.track, ln_r)?
+            .into_iter()
+            .map(|p| p.scaled(self.scale))
+            .collect();
+        Ok(fields_from(&pts))
     }
 
     /// `lr(Rc)`.
@@ -254,6 +280,9 @@ impl CellSolution {
         self.boundary.observables().fb
     }
 }
+
+/// Loads below this size are answered from the linear response (scaled from this load).
+pub const TINY_LOAD: f64 = 1e-100;
 
 fn validate(load: CellLoad, outer: Outer, opts: &CellOptions) -> Result<(), FiberError> {
     match load {
@@ -321,6 +350,40 @@ pub fn solve_cell<L: FiberLaw>(
     opts: &CellOptions,
 ) -> Result<CellSolution, FiberError> {
     validate(load, outer, opts)?;
+    let size = match load {
+        CellLoad::Contraction(u) => u,
+        CellLoad::Traction(t) => t,
+    };
+    if size < TINY_LOAD {
+        // Linear response: solve at TINY_LOAD, where the nonlinear terms are 1e-100 relative,
+        // and scale; the trajectory itself would run through subnormal strains.
+        let f = TINY_LOAD / size;
+        let big = match load {
+            CellLoad::Contraction(_) => CellLoad::Contraction(TINY_LOAD),
+            CellLoad::Traction(_) => CellLoad::Traction(TINY_LOAD),
+        };
+        let bare = CellOptions { points: 0, ..*opts };
+        let mut sol = solve_cell(law, kernel, big, outer, &bare)?;
+        sol.scale = f.recip();
+        sol.boundary = sol.boundary.scaled(sol.scale);
+        sol.traction = sol.boundary.sigma_rr;
+        sol.contraction = -sol.boundary.ep;
+        match load {
+            CellLoad::Contraction(u) => {
+                sol.contraction = u;
+                sol.boundary.ep = -u;
+            }
+            CellLoad::Traction(t) => {
+                sol.traction = t;
+                sol.boundary.sigma_rr = t;
+            }
+        }
+        sol.amplitude = sol.amplitude.map(|a| a / f);
+        if opts.points > 0 {
+            sol.fields = sol.fields_on(Flow::new(law, kernel), &fields::grid(opts))?;
+        }
+        return Ok(sol);
+    }
     match outer {
         Outer::Infinite => {
             let mut sols = sheet::solve_infinite(Flow::new(law, kernel), &[load], opts)?;

@@ -114,6 +114,7 @@ pub(super) fn solve_infinite<L: FiberLaw>(
             amplitude: Some(amplitude),
             fields,
             track,
+            scale: 1.0,
         });
     }
     Ok(sols
