@@ -1,12 +1,16 @@
 //! `fibernet::figures`: every panel of the paper's sections 3 and 4 is written, is well-formed
-//! SVG, and holds the curves the library says it drew, inside the picture.
+//! SVG, and holds the curves the library says it drew, inside the picture; its texts (title,
+//! caption with the parameters, axis labels, ticks, legend) do not overlap and have real
+//! sub- and superscripts; the defects of issue 9 (clipped divergences, look-alike guides, a
+//! doubly reduced stress label, the missing `nu_c = 1` point, the law cut before the lock, the
+//! paper's quoted cell values) are checked panel by panel.
 
 use fibernet::report::figures::{FigureError, Manifest, render_all};
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
 /// The panels of the paper's sections 3 and 4, by figure label and panel.
-const EXPECTED: [&str; 30] = [
+const EXPECTED: [&str; 34] = [
     "fig-constitutive.svg",
     "fig-P.svg",
     "fig-results_k-a.svg",
@@ -27,12 +31,16 @@ const EXPECTED: [&str; 30] = [
     "fig-cell_fields-d.svg",
     "fig-cell_fields-e.svg",
     "fig-cell_fields-f.svg",
+    "fig-cell_fields-d-unit.svg",
+    "fig-cell_stretch-unit.svg",
     "fig-cell_fixed-a.svg",
     "fig-cell_fixed-b.svg",
     "fig-cell_order-a.svg",
     "fig-cell_order-b.svg",
     "fig-cell_order-c.svg",
     "fig-cell_order-d.svg",
+    "fig-cell_order-a-unit.svg",
+    "fig-cell_order-d-unit.svg",
     "fig-cell_modulus-a.svg",
     "fig-cell_modulus-b.svg",
     "fig-cell_modulus-c.svg",
@@ -153,6 +161,175 @@ fn attr<'a>(attrs: &'a str, key: &str) -> Option<&'a str> {
     None
 }
 
+/// One `<text>` element: its attributes and its runs (plain text, font size, baseline shift
+/// relative to the element's baseline), the runs being the element's own text and its `tspan`s.
+#[derive(Debug)]
+struct Text {
+    attrs: String,
+    size: f64,
+    runs: Vec<(String, f64, f64)>,
+}
+
+impl Text {
+    /// The text as read, scripts inline.
+    fn plain(&self) -> String {
+        self.runs.iter().map(|r| r.0.as_str()).collect()
+    }
+
+    /// Whether some run is shifted off the baseline in a smaller font: a real sub- or
+    /// superscript.
+    fn has_script(&self) -> bool {
+        self.runs.iter().any(|r| r.1 < self.size && r.2 != 0.0)
+    }
+
+    /// Estimated bounding box `(x0, y0, x1, y1)` in the document's coordinates: 0.62 em per
+    /// character (the widest digits of a sans-serif face are 0.64 em, most letters narrower),
+    /// ascent 0.76 em and descent 0.24 em about the baseline, the anchor and the `dy` of the
+    /// element (plotters writes `0.76em`, `0.5ex`, `-0.5ex`; 1 ex taken as 0.5 em), scripts
+    /// shifted, and a `rotate(270, x, y)` applied.
+    fn bbox(&self) -> (f64, f64, f64, f64) {
+        let num = |k: &str| attr(&self.attrs, k).and_then(|v| v.parse::<f64>().ok());
+        let (x, y) = (num("x").unwrap(), num("y").unwrap());
+        let fs = self.size;
+        let dy = match attr(&self.attrs, "dy") {
+            Some(v) if v.ends_with("em") => v.trim_end_matches("em").parse::<f64>().unwrap() * fs,
+            Some(v) if v.ends_with("ex") => {
+                v.trim_end_matches("ex").parse::<f64>().unwrap() * 0.5 * fs
+            }
+            Some(v) => v.parse::<f64>().unwrap(),
+            None => 0.0,
+        };
+        let base = y + dy;
+        let width: f64 = self
+            .runs
+            .iter()
+            .map(|r| 0.62 * r.1 * r.0.chars().count() as f64)
+            .sum();
+        let top = self
+            .runs
+            .iter()
+            .map(|r| r.2 - 0.76 * r.1)
+            .fold(-0.76 * fs, f64::min);
+        let bottom = self
+            .runs
+            .iter()
+            .map(|r| r.2 + 0.24 * r.1)
+            .fold(0.24 * fs, f64::max);
+        let (x0, x1) = match attr(&self.attrs, "text-anchor") {
+            Some("middle") => (x - width / 2.0, x + width / 2.0),
+            Some("end") => (x - width, x),
+            _ => (x, x + width),
+        };
+        let (y0, y1) = (base + top, base + bottom);
+        match attr(&self.attrs, "transform") {
+            None => (x0, y0, x1, y1),
+            Some(t) if t.starts_with("rotate(270") => {
+                // (px, py) -> (cx + (py - cy), cy - (px - cx)) about the anchor (x, y).
+                (x + (y0 - y), y - (x1 - x), x + (y1 - y), y - (x0 - x))
+            }
+            Some(t) => panic!("unexpected transform {t}"),
+        }
+    }
+}
+
+fn unescape(s: &str) -> String {
+    s.replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&apos;", "'")
+        .replace("&amp;", "&")
+}
+
+/// Every `<text>` element of a document.
+fn texts(doc: &str) -> Vec<Text> {
+    let mut out = Vec::new();
+    let mut rest = doc;
+    while let Some(open) = rest.find("<text") {
+        let tag_end = rest[open..].find('>').unwrap() + open;
+        let close = rest[tag_end..].find("</text>").unwrap() + tag_end;
+        let attrs = rest[open + 5..tag_end].to_string();
+        let size: f64 = attr(&attrs, "font-size").unwrap().parse().unwrap();
+        let mut body = &rest[tag_end + 1..close];
+        let mut runs = Vec::new();
+        let mut shift = 0.0;
+        while !body.is_empty() {
+            match body.find("<tspan") {
+                Some(0) => {
+                    let t_end = body.find('>').unwrap();
+                    let t_attrs = &body[6..t_end];
+                    let t_close = body.find("</tspan>").unwrap();
+                    shift += attr(t_attrs, "dy").map_or(0.0, |v| v.parse::<f64>().unwrap());
+                    let fs = attr(t_attrs, "font-size").map_or(size, |v| v.parse().unwrap());
+                    runs.push((unescape(&body[t_end + 1..t_close]), fs, shift));
+                    body = &body[t_close + 8..];
+                }
+                next => {
+                    let end = next.unwrap_or(body.len());
+                    let t = body[..end].trim_matches('\n');
+                    if !t.is_empty() {
+                        runs.push((unescape(t), size, shift));
+                    }
+                    body = &body[end..];
+                }
+            }
+        }
+        out.push(Text { attrs, size, runs });
+        rest = &rest[close + 7..];
+    }
+    out
+}
+
+/// A tick label as a number: decimals (with the minus sign `−`), `10ⁿ` and `m·10ⁿ`.
+fn tick_value(label: &str) -> Option<f64> {
+    let sup = |s: &str| -> Option<i32> {
+        let digits: String = s
+            .chars()
+            .map(|c| match c {
+                '⁻' => Some('-'),
+                '⁰' => Some('0'),
+                '¹' => Some('1'),
+                '²' => Some('2'),
+                '³' => Some('3'),
+                '⁴' => Some('4'),
+                '⁵' => Some('5'),
+                '⁶' => Some('6'),
+                '⁷' => Some('7'),
+                '⁸' => Some('8'),
+                '⁹' => Some('9'),
+                _ => None,
+            })
+            .collect::<Option<String>>()?;
+        digits.parse().ok()
+    };
+    let label = label.replace('−', "-");
+    if let Ok(v) = label.parse::<f64>() {
+        return Some(v);
+    }
+    let (m, e) = match label.split_once("·10") {
+        Some((m, e)) => (m.parse::<f64>().ok()?, e),
+        None => (1.0, label.strip_prefix("10")?),
+    };
+    Some(m * 10f64.powi(sup(e)?))
+}
+
+/// The tick values of the y axis (labels anchored at their end, left of the plot) and of the x
+/// axis (centred labels below the plot that read as numbers).
+fn ticks(ts: &[Text]) -> (Vec<f64>, Vec<f64>) {
+    let anchored = |a: &str| {
+        ts.iter()
+            .filter(move |t| attr(&t.attrs, "text-anchor") == Some(a))
+            .filter(|t| attr(&t.attrs, "transform").is_none())
+            .filter_map(|t| tick_value(&t.plain()))
+            .collect::<Vec<_>>()
+    };
+    (anchored("end"), anchored("middle"))
+}
+
+/// Whether two boxes overlap (touching is not overlapping).
+fn overlap(a: (f64, f64, f64, f64), b: (f64, f64, f64, f64)) -> bool {
+    a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
+}
+
 fn check_file(dir: &Path, m: &Manifest) {
     let path = dir.join(&m.file);
     let doc = std::fs::read_to_string(&path)
@@ -209,11 +386,79 @@ fn check_file(dir: &Path, m: &Manifest) {
     for bad in ["NaN", "inf<", ">inf"] {
         assert!(!doc.contains(bad), "{}: contains {bad}", m.file);
     }
+    let ts = texts(&doc);
+    let plain: Vec<String> = ts.iter().map(Text::plain).collect();
+    assert!(plain.contains(&m.title), "{}: title {:?}", m.file, m.title);
     assert!(
-        doc.contains(&m.title.replace('&', "&amp;")),
-        "{}: title",
+        plain.contains(&m.caption),
+        "{}: caption {:?}",
+        m.file,
+        m.caption
+    );
+    // The caption states parameters, not the figure's label; no text is markup left unread
+    // (`λ_z`, `x^2`) or a label of the paper's source (`fig:...`).
+    assert!(m.caption.len() > 20 && m.caption != m.title, "{}", m.file);
+    for t in &plain {
+        assert!(!t.contains("fig:"), "{}: text {t:?}", m.file);
+        assert!(
+            !t.contains(['_', '^']),
+            "{}: unread markup in {t:?}",
+            m.file
+        );
+    }
+    // Real sub- or superscripts: every panel has at least one (R/R_c, λ_z, ρ_0, ν_c, ...).
+    assert!(ts.iter().any(Text::has_script), "{}: no script", m.file);
+    // No two texts overlap, and every text is inside the picture.
+    let boxes: Vec<_> = ts.iter().map(Text::bbox).collect();
+    for (i, a) in boxes.iter().enumerate() {
+        assert!(
+            a.0 >= view[0]
+                && a.1 >= view[1]
+                && a.2 <= view[0] + view[2]
+                && a.3 <= view[1] + view[3],
+            "{}: {:?} leaves the picture ({a:?})",
+            m.file,
+            plain[i]
+        );
+        for (j, b) in boxes.iter().enumerate().skip(i + 1) {
+            assert!(
+                !overlap(*a, *b),
+                "{}: {:?} {a:?} overlaps {:?} {b:?}",
+                m.file,
+                plain[i],
+                plain[j]
+            );
+        }
+    }
+    // Marked points: one circle each outside the legend box, and one legend sample inside it.
+    let circles: Vec<(f64, f64)> = elements
+        .iter()
+        .filter(|e| e.name == "circle")
+        .map(|e| {
+            let n = |k| attr(&e.attrs, k).unwrap().parse::<f64>().unwrap();
+            (n("cx"), n("cy"))
+        })
+        .collect();
+    assert_eq!(
+        circles.len(),
+        m.marks + usize::from(m.marks > 0),
+        "{}",
         m.file
     );
+    if m.marks > 0 {
+        let legend = elements
+            .iter()
+            .find(|e| e.name == "rect" && attr(&e.attrs, "opacity") == Some("0.9"))
+            .unwrap_or_else(|| panic!("{}: no legend box", m.file));
+        let n = |k| attr(&legend.attrs, k).unwrap().parse::<f64>().unwrap();
+        let (x0, y0) = (n("x"), n("y"));
+        let (x1, y1) = (x0 + n("width"), y0 + n("height"));
+        let inside = circles
+            .iter()
+            .filter(|c| c.0 > x0 && c.0 < x1 && c.1 > y0 && c.1 < y1)
+            .count();
+        assert_eq!(inside, 1, "{}: marks hidden by the legend", m.file);
+    }
 }
 
 #[test]

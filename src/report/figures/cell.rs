@@ -1,10 +1,10 @@
 //! The figures of section 4 (contracting cell): fig:cell_fields, fig:cell_fixed, fig:cell_order,
 //! fig:cell_modulus.
 
-use super::plot::{Axis, Curve, Legend, Plot, Stroke};
+use super::plot::{Axis, Curve, Legend, Marks, Plot, Stroke};
 use super::{
     CONTRACTIONS, EPS_STARS, ETAS, FigureError, LINEAR_LABEL, Manifest, eps_label, eta_label,
-    write_all,
+    kernel_name, write_all,
 };
 use crate::analytic::far_field::exponent;
 use crate::problems::cell::{
@@ -15,6 +15,8 @@ use std::path::Path;
 
 /// `uc/Rc`, `eps*` and `eta` where a caption fixes them.
 const UC_FIXED: f64 = 0.3;
+/// The kernel of the panels of the paper's figures.
+const KERNEL: Kernel = Kernel::Virial;
 const EPS_FIXED: f64 = 0.3;
 const ETA_FIXED: f64 = 0.05;
 /// Outer radius of the bounded disc of fig:cell_fixed, `R_out/Rc`.
@@ -25,7 +27,20 @@ const R_FAR: f64 = 1000.0;
 /// Farthest `R/Rc` of the field panels other than fig:cell_fields (a).
 const R_SHOW: f64 = 100.0;
 
-const R_LABEL: &str = "R/R_c";
+const R_LABEL: &str = "R/R_{c}";
+/// Left end of the `R/Rc` axis of the panels that mark values at `R = Rc` (so that the marks
+/// stand clear of the axis line).
+const R_MARKED: f64 = 0.9;
+
+/// The values the paper quotes at the cell boundary for `uc/Rc = 0.3`, `eps* = 0.3` (section
+/// "Local Isotropic Contraction", text beside fig:cell_fields and fig:cell_order):
+/// `k(Rc)` for `eta = 0.05`, `eta = 1` and the material-linear sheet; `lambda_r(Rc)`, `S(Rc)` and
+/// `rho/rho0(Rc)` for `eta = 0.05` and the material-linear sheet. They follow from the unit
+/// kernel (docs/MODEL.md §3).
+const PAPER_K: [f64; 3] = [1.53, 1.66, 1.90];
+const PAPER_LAMBDA_R: [f64; 2] = [1.07, 1.33];
+const PAPER_S: [f64; 2] = [0.21, 0.31];
+const PAPER_RHO: [f64; 2] = [1.33, 1.07];
 
 /// One solved cell: a legend label, a stroke, the solution.
 struct Solved {
@@ -46,6 +61,7 @@ impl Solved {
 
 fn solve(
     law: PaperLaw,
+    kernel: Kernel,
     uc: f64,
     outer: Outer,
     label: String,
@@ -56,13 +72,7 @@ fn solve(
         r_max: R_FAR,
         ..CellOptions::default()
     };
-    let sol = solve_cell(
-        &law,
-        Kernel::Virial,
-        CellLoad::Contraction(uc),
-        outer,
-        &opts,
-    )?;
+    let sol = solve_cell(&law, kernel, CellLoad::Contraction(uc), outer, &opts)?;
     Ok(Solved {
         label,
         stroke,
@@ -72,14 +82,28 @@ fn solve(
 }
 
 /// Cells for a family of laws at one contraction, with the material-linear reference last.
-fn family(laws: &[(PaperLaw, String)], outer: Outer) -> Result<Vec<Solved>, FigureError> {
+fn family(
+    laws: &[(PaperLaw, String)],
+    kernel: Kernel,
+    outer: Outer,
+) -> Result<Vec<Solved>, FigureError> {
     let mut out = laws
         .iter()
         .enumerate()
-        .map(|(i, (law, label))| solve(*law, UC_FIXED, outer, label.clone(), Stroke::Solid(i)))
+        .map(|(i, (law, label))| {
+            solve(
+                *law,
+                kernel,
+                UC_FIXED,
+                outer,
+                label.clone(),
+                Stroke::Solid(i),
+            )
+        })
         .collect::<Result<Vec<_>, _>>()?;
     out.push(solve(
         PaperLaw::material_linear(),
+        kernel,
         UC_FIXED,
         outer,
         LINEAR_LABEL.into(),
@@ -88,16 +112,22 @@ fn family(laws: &[(PaperLaw, String)], outer: Outer) -> Result<Vec<Solved>, Figu
     Ok(out)
 }
 
+/// Caption of a cell panel: the load, the fixed and varied parameters, the boundary and the
+/// kernel.
+fn caption(fixed: &str, outer: &str, kernel: Kernel) -> String {
+    format!("{fixed}; dashed: linear; {outer}; {}", kernel_name(kernel))
+}
+
 fn panel(
     file: &str,
     title: &str,
-    x: Axis,
-    y: Axis,
+    caption: &str,
+    axes: (Axis, Axis),
     legend: Legend,
     cells: &[Solved],
     f: impl Fn(&CellFields, usize) -> (f64, f64) + Copy,
 ) -> Plot {
-    let mut p = Plot::new(file, title, x, y, legend);
+    let mut p = Plot::new(file, title, caption, axes.0, axes.1, legend);
     for c in cells {
         p.curve(c.curve(f));
     }
@@ -108,7 +138,7 @@ fn panel(
 fn traction(law: &PaperLaw) -> Result<Vec<(f64, f64)>, FigureError> {
     let mut ucs: Vec<f64> = (1..=40).map(|i| 0.01 * i as f64).collect();
     loop {
-        match traction_curve(law, Kernel::Virial, &ucs, &CellOptions::default()) {
+        match traction_curve(law, KERNEL, &ucs, &CellOptions::default()) {
             Ok(sols) => {
                 let mut pts = vec![(0.0, 0.0)];
                 pts.extend(sols.iter().map(|s| (s.contraction, s.traction)));
@@ -123,13 +153,15 @@ fn traction(law: &PaperLaw) -> Result<Vec<(f64, f64)>, FigureError> {
 }
 
 /// fig:cell_fields (a): `|u|/Rc` on log-log axes for `eta = 0.05`, `eta = 1` and the
-/// material-linear sheet, with the far-field slopes `-n` of the first and the last.
+/// material-linear sheet, with the far-field slopes `-n` of the first (dotted in its colour) and
+/// of the last (black dash-dotted).
 fn displacement(cells: &[Solved]) -> Result<Plot, FigureError> {
     let mut p = Plot::new(
         "fig-cell_fields-a.svg",
-        "fig:cell_fields (a) — displacement |u_r|/R_c, u_c/R_c = 0.3, ε* = 0.3",
+        "(a) Radial displacement |u_{r}|/R_{c}, free far field",
+        &caption("u_{c}/R_{c} = 0.3, ε* = 0.3", "infinite sheet", KERNEL),
         Axis::log(R_LABEL, 1.0, R_FAR),
-        Axis::log("|u_r|/R_c", 1e-4, 0.5),
+        Axis::log("|u_{r}|/R_{c}", 1e-4, 0.5),
         Legend::LowerLeft,
     );
     let shown = |c: &&Solved| c.law.eta() == ETA_FIXED || c.law.eta() == 1.0;
@@ -138,18 +170,19 @@ fn displacement(cells: &[Solved]) -> Result<Plot, FigureError> {
     }
     // Slope guides, drawn at half the far-field asymptote so that they stay visible.
     for c in cells.iter().filter(shown) {
-        let is_guide = c.stroke == Stroke::Dashed || c.law.eta() == ETA_FIXED;
-        if let (true, Some(n), Some(a)) = (is_guide, c.sol.n, c.sol.amplitude) {
-            let label = if c.stroke == Stroke::Dashed {
-                format!("slope −{n:.2} (linear)")
-            } else {
-                format!("slope −{n:.2} ({})", c.label)
-            };
+        let guide = match c.stroke {
+            Stroke::Dashed => Some((Stroke::DashDot, "linear".to_string())),
+            Stroke::Solid(i) if c.law.eta() == ETA_FIXED => {
+                Some((Stroke::Guide(i), c.label.clone()))
+            }
+            _ => None,
+        };
+        if let (Some((stroke, who)), Some(n), Some(a)) = (guide, c.sol.n, c.sol.amplitude) {
             let pts = [10.0, R_FAR]
                 .iter()
                 .map(|&r| (r, 0.5 * a * r.powf(-n)))
                 .collect();
-            p.curve(Curve::new(label, Stroke::Dotted, pts));
+            p.curve(Curve::new(format!("slope −{n:.2} ({who})"), stroke, pts));
         }
     }
     Ok(p)
@@ -159,7 +192,8 @@ fn displacement(cells: &[Solved]) -> Result<Plot, FigureError> {
 fn exponent_panel() -> Result<Plot, FigureError> {
     let mut p = Plot::new(
         "fig-cell_fields-b.svg",
-        "fig:cell_fields (b) — far-field exponent n(η)",
+        "(b) Far-field exponent n(η) of |u_{r}| ∝ R^{−n}",
+        "small strain far from the cell: independent of ε*, u_{c} and the kernel",
         Axis::log("η", 0.001, 1.0),
         Axis::lin("n", 0.0, 1.05),
         Legend::UpperLeft,
@@ -184,6 +218,14 @@ fn exponent_panel() -> Result<Plot, FigureError> {
     Ok(p)
 }
 
+/// The marks of the paper's quoted values.
+fn quoted(label: &str, points: Vec<(f64, f64)>) -> Option<Marks> {
+    Some(Marks {
+        label: format!("paper: {label}"),
+        points,
+    })
+}
+
 /// Build every panel of section 4.
 fn plots() -> Result<Vec<Plot>, FigureError> {
     let eta_laws = ETAS
@@ -194,9 +236,10 @@ fn plots() -> Result<Vec<Plot>, FigureError> {
         .iter()
         .map(|&es| Ok((PaperLaw::new(ETA_FIXED, es)?, eps_label(es))))
         .collect::<Result<Vec<_>, FigureError>>()?;
-    let by_eta = family(&eta_laws, Outer::Infinite)?;
-    let by_eps = family(&eps_laws, Outer::Infinite)?;
-    let fixed = family(&eta_laws, Outer::Fixed(R_OUT))?;
+    let by_eta = family(&eta_laws, KERNEL, Outer::Infinite)?;
+    let by_eps = family(&eps_laws, KERNEL, Outer::Infinite)?;
+    let fixed = family(&eta_laws, KERNEL, Outer::Fixed(R_OUT))?;
+    let unit = family(&eta_laws, Kernel::Unit, Outer::Infinite)?;
     let base = PaperLaw::new(ETA_FIXED, EPS_FIXED)?;
     let mut by_uc = CONTRACTIONS
         .iter()
@@ -204,33 +247,46 @@ fn plots() -> Result<Vec<Plot>, FigureError> {
         .map(|(i, &uc)| {
             solve(
                 base,
+                KERNEL,
                 uc,
                 Outer::Infinite,
-                format!("u_c/R_c = {uc}"),
+                format!("u_{{c}}/R_{{c}} = {uc}"),
                 Stroke::Solid(i),
             )
         })
         .collect::<Result<Vec<_>, _>>()?;
     by_uc.push(solve(
         PaperLaw::material_linear(),
+        KERNEL,
         UC_FIXED,
         Outer::Infinite,
-        format!("{LINEAR_LABEL}, u_c/R_c = {UC_FIXED}"),
+        format!("{LINEAR_LABEL}, u_{{c}}/R_{{c}} = {UC_FIXED}"),
         Stroke::Dashed,
     )?);
 
     let r = || Axis::log(R_LABEL, 1.0, R_SHOW);
-    let k = || Axis::lin_auto("k = λ_r/λ_φ");
+    let r_marked = || Axis::log(R_LABEL, R_MARKED, R_SHOW);
+    let k = || Axis::lin_auto("k = λ_{r}/λ_{φ}");
     let dc = |f: &CellFields, i: usize| f.c_rr[i] - f.c_pp[i];
-    let dc_label = "C_rr − C_φφ";
+    let dc_label = "C_{rr} − C_{φφ}";
+    let sheet = "infinite sheet";
+    let disc = "disc fixed at R = 55 R_{c}";
+    let at_eps = caption("u_{c}/R_{c} = 0.3, ε* = 0.3, η varied", sheet, KERNEL);
+    let at_eta = caption("u_{c}/R_{c} = 0.3, η = 0.05, ε* varied", sheet, KERNEL);
+    let at_eps_fixed = caption("u_{c}/R_{c} = 0.3, ε* = 0.3, η varied", disc, KERNEL);
+    let at_eps_unit = caption("u_{c}/R_{c} = 0.3, ε* = 0.3, η varied", sheet, Kernel::Unit);
 
     let mut out = vec![displacement(&by_eta)?, exponent_panel()?];
 
     let mut tr = Plot::new(
         "fig-cell_fields-c.svg",
-        "fig:cell_fields (c) — boundary traction, ε* = 0.3",
-        Axis::lin("u_c/R_c", 0.0, 0.4),
-        Axis::lin_auto("Σ_rr(R_c)/ρ₀c₀"),
+        "(c) Boundary stress against the contraction",
+        &format!(
+            "ε* = 0.3, η varied; dashed: linear; infinite sheet; {}",
+            kernel_name(KERNEL)
+        ),
+        Axis::lin("u_{c}/R_{c}", 0.0, 0.4),
+        Axis::lin_auto("Σ_{rr}(R_{c})"),
         Legend::UpperLeft,
     );
     for c in &by_eta {
@@ -240,117 +296,176 @@ fn plots() -> Result<Vec<Plot>, FigureError> {
 
     out.push(panel(
         "fig-cell_fields-d.svg",
-        "fig:cell_fields (d) — anisotropy k, ε* = 0.3, u_c/R_c = 0.3",
-        r(),
-        k(),
+        "(d) Anisotropy k against the distance",
+        &at_eps,
+        (r(), k()),
         Legend::UpperRight,
         &by_eta,
         |f, i| (f.r[i], f.k[i]),
     ));
     out.push(panel(
         "fig-cell_fields-e.svg",
-        "fig:cell_fields (e) — anisotropy k, η = 0.05, u_c/R_c = 0.3",
-        r(),
-        k(),
+        "(e) Anisotropy k against the distance",
+        &at_eta,
+        (r(), k()),
         Legend::UpperRight,
         &by_eps,
         |f, i| (f.r[i], f.k[i]),
     ));
     out.push(panel(
         "fig-cell_fields-f.svg",
-        "fig:cell_fields (f) — anisotropy k, η = 0.05, ε* = 0.3",
-        r(),
-        k(),
+        "(f) Anisotropy k against the distance",
+        &caption("η = 0.05, ε* = 0.3, u_{c} varied", sheet, KERNEL),
+        (r(), k()),
         Legend::UpperRight,
         &by_uc,
         |f, i| (f.r[i], f.k[i]),
     ));
+    let mut unit_k = panel(
+        "fig-cell_fields-d-unit.svg",
+        "(d) with the unit kernel: anisotropy k against the distance",
+        &at_eps_unit,
+        (r_marked(), k()),
+        Legend::UpperRight,
+        &unit,
+        |f, i| (f.r[i], f.k[i]),
+    );
+    unit_k.marks = quoted(
+        "k(R_{c}) = 1.53, 1.66, 1.90",
+        PAPER_K.iter().map(|&v| (1.0, v)).collect(),
+    );
+    out.push(unit_k);
+    let mut unit_stretch = panel(
+        "fig-cell_stretch-unit.svg",
+        "Radial stretch λ_{r} = dr/dR against the distance, unit kernel",
+        &at_eps_unit,
+        (r_marked(), Axis::lin_auto("λ_{r}")),
+        Legend::UpperRight,
+        &unit,
+        |f, i| (f.r[i], f.lambda_r[i]),
+    );
+    unit_stretch.marks = quoted(
+        "λ_{r}(R_{c}) = 1.07, 1.33",
+        PAPER_LAMBDA_R.iter().map(|&v| (1.0, v)).collect(),
+    );
+    out.push(unit_stretch);
     out.push(panel(
         "fig-cell_fixed-a.svg",
-        "fig:cell_fixed (a) — |u_r|/R_c, disc fixed at 55 R_c, u_c/R_c = 0.3, ε* = 0.3",
-        Axis::log(R_LABEL, 1.0, R_OUT),
-        Axis::log("|u_r|/R_c", 1e-3, 0.5),
+        "(a) Radial displacement |u_{r}|/R_{c}, fixed outer edge",
+        &at_eps_fixed,
+        (
+            Axis::log(R_LABEL, 1.0, R_OUT),
+            Axis::log("|u_{r}|/R_{c}", 1e-3, 0.5),
+        ),
         Legend::LowerLeft,
         &fixed,
         |f, i| (f.r[i], f.u[i].abs()),
     ));
     out.push(panel(
         "fig-cell_fixed-b.svg",
-        "fig:cell_fixed (b) — anisotropy k, disc fixed at 55 R_c, u_c/R_c = 0.3, ε* = 0.3",
-        Axis::log(R_LABEL, 1.0, R_OUT),
-        k(),
+        "(b) Anisotropy k, fixed outer edge",
+        &at_eps_fixed,
+        (Axis::log(R_LABEL, 1.0, R_OUT), k()),
         Legend::UpperRight,
         &fixed,
         |f, i| (f.r[i], f.k[i]),
     ));
     out.push(panel(
         "fig-cell_order-a.svg",
-        "fig:cell_order (a) — nematic order S, u_c/R_c = 0.3, ε* = 0.3",
-        r(),
-        Axis::log_auto("S"),
+        "(a) Nematic order S against the distance",
+        &at_eps,
+        (r(), Axis::log_auto("S")),
         Legend::LowerLeft,
         &by_eta,
         |f, i| (f.r[i], f.s[i]),
     ));
     out.push(panel(
         "fig-cell_order-b.svg",
-        "fig:cell_order (b) — density excess ρ/ρ₀ − 1",
-        r(),
-        Axis::log_auto("ρ/ρ₀ − 1"),
+        "(b) Density excess ρ/ρ_{0} − 1 against the distance",
+        &at_eps,
+        (r(), Axis::log_auto("ρ/ρ_{0} − 1")),
         Legend::LowerLeft,
         &by_eta,
         |f, i| (f.r[i], f.rho_excess[i]),
     ));
     out.push(panel(
         "fig-cell_order-c.svg",
-        "fig:cell_order (c) — buckled fraction f_b",
-        r(),
-        Axis::lin("f_b", 0.0, 1.0),
+        "(c) Buckled fraction f_{b} against the distance",
+        &at_eps,
+        (r(), Axis::lin("f_{b}", 0.0, 1.0)),
         Legend::LowerRight,
         &by_eta,
         |f, i| (f.r[i], f.fb[i]),
     ));
     out.push(panel(
         "fig-cell_order-d.svg",
-        "fig:cell_order (d) — density ratio vs order, traced in R",
-        Axis::lin_auto("S"),
-        Axis::lin_auto("ρ/ρ₀"),
+        "(d) Density ratio against order, traced in R",
+        &at_eps,
+        (Axis::lin_auto("S"), Axis::lin_auto("ρ/ρ_{0}")),
         Legend::UpperLeft,
         &by_eta,
         |f, i| (f.s[i], f.rho[i]),
     ));
+    let mut unit_s = panel(
+        "fig-cell_order-a-unit.svg",
+        "(a) with the unit kernel: nematic order S against the distance",
+        &at_eps_unit,
+        (r_marked(), Axis::log_auto("S")),
+        Legend::LowerLeft,
+        &unit,
+        |f, i| (f.r[i], f.s[i]),
+    );
+    unit_s.marks = quoted(
+        "S(R_{c}) = 0.21, 0.31",
+        PAPER_S.iter().map(|&v| (1.0, v)).collect(),
+    );
+    out.push(unit_s);
+    let mut unit_rho = panel(
+        "fig-cell_order-d-unit.svg",
+        "(d) with the unit kernel: density ratio against order, traced in R",
+        &at_eps_unit,
+        (Axis::lin_auto("S"), Axis::lin_auto("ρ/ρ_{0}")),
+        Legend::UpperLeft,
+        &unit,
+        |f, i| (f.s[i], f.rho[i]),
+    );
+    unit_rho.marks = quoted(
+        "(S, ρ/ρ_{0}) at R_{c}",
+        PAPER_S.iter().copied().zip(PAPER_RHO).collect(),
+    );
+    out.push(unit_rho);
     out.push(panel(
         "fig-cell_modulus-a.svg",
-        "fig:cell_modulus (a) — moduli difference, ε* = 0.3, u_c/R_c = 0.3",
-        r(),
-        Axis::lin_auto(dc_label),
+        "(a) Moduli difference against the distance",
+        &at_eps,
+        (r(), Axis::lin_auto(dc_label)),
         Legend::UpperRight,
         &by_eta,
         move |f, i| (f.r[i], dc(f, i)),
     ));
     out.push(panel(
         "fig-cell_modulus-b.svg",
-        "fig:cell_modulus (b) — moduli difference, η = 0.05, u_c/R_c = 0.3",
-        r(),
-        Axis::lin_auto(dc_label),
+        "(b) Moduli difference against the distance",
+        &at_eta,
+        (r(), Axis::lin_auto(dc_label)),
         Legend::UpperRight,
         &by_eps,
         move |f, i| (f.r[i], dc(f, i)),
     ));
     out.push(panel(
         "fig-cell_modulus-c.svg",
-        "fig:cell_modulus (c) — moduli difference vs order, ε* = 0.3",
-        Axis::lin_auto("S"),
-        Axis::lin_auto(dc_label),
+        "(c) Moduli difference against order, traced in R",
+        &at_eps,
+        (Axis::lin_auto("S"), Axis::lin_auto(dc_label)),
         Legend::UpperLeft,
         &by_eta,
         move |f, i| (f.s[i], dc(f, i)),
     ));
     out.push(panel(
         "fig-cell_modulus-d.svg",
-        "fig:cell_modulus (d) — moduli difference vs order, η = 0.05",
-        Axis::lin_auto("S"),
-        Axis::lin_auto(dc_label),
+        "(d) Moduli difference against order, traced in R",
+        &at_eta,
+        (Axis::lin_auto("S"), Axis::lin_auto(dc_label)),
         Legend::UpperLeft,
         &by_eps,
         move |f, i| (f.s[i], dc(f, i)),
@@ -359,7 +474,10 @@ fn plots() -> Result<Vec<Plot>, FigureError> {
 }
 
 /// Render the panels of section 4 into `dir`: fig:cell_fields (a–f), fig:cell_fixed (a, b),
-/// fig:cell_order (a–d) and fig:cell_modulus (a–d).
+/// fig:cell_order (a–d) and fig:cell_modulus (a–d), and beside them the unit-kernel panels that
+/// mark the paper's quoted cell-boundary values: `fig-cell_fields-d-unit.svg` (`k`),
+/// `fig-cell_stretch-unit.svg` (`lambda_r`), `fig-cell_order-a-unit.svg` (`S`) and
+/// `fig-cell_order-d-unit.svg` (`rho/rho0` against `S`).
 ///
 /// # Errors
 /// As [`super::render_all`].
@@ -371,6 +489,31 @@ pub fn render_cell(dir: &Path) -> Result<Vec<Manifest>, FigureError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The marked values of the unit-kernel panels lie on the computed curves at `R = Rc`
+    /// within the slack of a two-decimal quote (0.006, as in tests/cell.rs: `k` and `rho` are
+    /// printed from the rounded `lambda_r`), and each mark is one the paper quotes.
+    #[test]
+    fn quoted_marks_sit_on_the_unit_kernel_curves() {
+        let plots = plots().unwrap();
+        let marked: Vec<&Plot> = plots.iter().filter(|p| p.marks.is_some()).collect();
+        assert_eq!(marked.len(), 4);
+        for p in marked {
+            assert!(p.caption.contains("unit kernel"), "{}", p.file);
+            for &(x, y) in &p.marks.as_ref().unwrap().points {
+                // The start (R = Rc) of the nearest curve.
+                let gap = p
+                    .curves
+                    .iter()
+                    .map(|c| {
+                        let (cx, cy) = c.points[0];
+                        (cx - x).abs().max((cy - y).abs())
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                assert!(gap < 0.006, "{}: mark ({x}, {y}) is {gap} off", p.file);
+            }
+        }
+    }
 
     /// The small-eta guide of the n(eta) panel is the library's law: at the smallest eta drawn
     /// it is within 1 % of n (the earlier form `(3 pi eta/16)^(2/5)`, drawn before, is 8.5 % low).

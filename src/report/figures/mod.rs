@@ -6,11 +6,16 @@
 //! are the captions' (`uc/Rc = 0.3`, `eps* = 0.3`, `eta = 0.05` where a caption fixes them); the
 //! varied ones are [`ETAS`], [`EPS_STARS`] and [`CONTRACTIONS`]. The material-linear reference
 //! (`eta = 1`, `eps* = inf`) is the dashed black curve; in the uniaxial panels its stretch is
-//! rescaled by `eps* = 0.3`, as the paper does. Stresses use the printed (virial) kernel.
+//! rescaled by `eps* = 0.3`, as the paper does. Stresses use the printed (virial) kernel; the
+//! panels whose name ends in `-unit` redraw the cell panels behind the paper's quoted
+//! cell-boundary values with the unit kernel (docs/MODEL.md §3) and mark those values.
+//!
+//! Every panel has a title (what it shows) and a caption under it (the law, the load, the kernel
+//! where the result depends on it); sub- and superscripts are drawn as SVG `tspan`s.
 //!
 //! ```no_run
 //! let written = fibernet::report::figures::render_all(std::path::Path::new("docs/figures"))?;
-//! assert_eq!(written.len(), 30);
+//! assert_eq!(written.len(), 34);
 //! # Ok::<(), fibernet::report::figures::FigureError>(())
 //! ```
 
@@ -52,12 +57,19 @@ pub enum FigureError {
 pub struct Manifest {
     /// File name inside the output folder, e.g. `fig-poisson-a.svg`.
     pub file: String,
-    /// The caption printed above the plot.
+    /// What the panel shows, printed above it (plain text: sub- and superscripts written
+    /// inline, e.g. `E0zz` for the drawn `E⁰_zz`).
     pub title: String,
-    /// Number of curves drawn (each one `<polyline>` in the file).
+    /// The parameters the panel is drawn for (law, load, kernel), printed under the title
+    /// (plain text, as `title`).
+    pub caption: String,
+    /// Number of curves drawn (each one `<polyline class="curve">` in the file).
     pub series: usize,
-    /// Number of legend entries (each with one sample `<polyline>`).
+    /// Number of curves with a legend entry (each with one `<polyline class="legend-sample">`).
     pub legend_entries: usize,
+    /// Number of marked points (each one `<circle>`; all of them share one legend entry, whose
+    /// sample is one more `<circle>`).
+    pub marks: usize,
 }
 
 /// Render every panel of the paper's sections 3 and 4 into `dir` (created if missing).
@@ -100,3 +112,11 @@ fn eps_label(eps: f64) -> String {
 
 /// Legend label of the material-linear reference.
 const LINEAR_LABEL: &str = "linear (η = 1, ε* = ∞)";
+
+/// The kernel as the captions name it.
+fn kernel_name(kernel: crate::Kernel) -> &'static str {
+    match kernel {
+        crate::Kernel::Virial => "virial kernel T m m/|m|",
+        crate::Kernel::Unit => "unit kernel T m m/|m|^{2}",
+    }
+}

@@ -15,6 +15,7 @@
 use super::{FigureError, Manifest};
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// Width and height of every panel as displayed, in SVG user units (pixels).
 const SIZE: (u32, u32) = (640, 470);
@@ -46,6 +47,35 @@ const DOTTED_SVG: (&str, &str) = (
     "stroke=\"#020202\"",
     "stroke=\"#444444\" stroke-linecap=\"round\" stroke-dasharray=\"1,14\"",
 );
+const DASHDOT_MARK: RGBColor = RGBColor(4, 4, 4);
+const DASHDOT_SVG: (&str, &str) = (
+    "stroke=\"#040404\"",
+    "stroke=\"#000000\" stroke-dasharray=\"30,12,4,12\"",
+);
+
+/// Marker colour of a [`Stroke::Guide`] of palette colour `i`.
+fn guide_mark(i: usize) -> RGBColor {
+    RGBColor(3, 0, (i % PALETTE.len()) as u8)
+}
+
+/// The rewrites of the patterned strokes' marker colours: `(marker attribute, SVG attributes)`.
+fn stroke_rewrites() -> Vec<(String, String)> {
+    let hex = |c: RGBColor| format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2);
+    let mut out: Vec<(String, String)> = [DASHED_SVG, DOTTED_SVG, DASHDOT_SVG]
+        .iter()
+        .map(|(a, b)| (a.to_string(), b.to_string()))
+        .collect();
+    for (i, &c) in PALETTE.iter().enumerate() {
+        out.push((
+            format!("stroke=\"{}\"", hex(guide_mark(i))),
+            format!(
+                "stroke=\"{}\" stroke-linecap=\"round\" stroke-dasharray=\"1,12\"",
+                hex(c)
+            ),
+        ));
+    }
+    out
+}
 
 /// Curves are drawn `2K` wide and legend samples `2K + 1` (axes and ticks are polylines `K`
 /// wide); the widths are rewritten into a `class` (and legend samples back to `2K`), so that a
@@ -60,6 +90,34 @@ const LEGEND_SVG: (&str, &str) = (
     "stroke-width=\"7\" points=",
     "class=\"legend-sample\" stroke-width=\"6\" points=",
 );
+
+/// Font size of the legend labels (plotters' size; the SVG's `font-size` is `K/1.24` times it).
+const LEGEND_FONT: u32 = 14;
+
+/// The SVG font size of the legend labels, in canvas units.
+fn legend_font_size() -> f64 {
+    f64::from(LEGEND_FONT * K) / 1.24
+}
+
+/// Estimated width of a markup text in units of its font size: about 0.6 em per character of
+/// a sans-serif face, scripts at [`SCRIPT_SIZE`] (plotters' own estimate counts bytes, which makes
+/// Greek letters twice as wide).
+pub(crate) fn text_width_em(markup: &str) -> f64 {
+    let plain = plain_text(markup).chars().count() as f64;
+    let scripts: usize = markup
+        .split(['_', '^'])
+        .skip(1)
+        .filter_map(|s| s.strip_prefix('{').and_then(|s| s.split_once('}')))
+        .map(|(inner, _)| inner.chars().count())
+        .sum();
+    0.6 * (plain - (1.0 - SCRIPT_SIZE) * scripts as f64)
+}
+
+/// Radius of a marked point, in displayed pixels.
+const MARK_RADIUS: u32 = 5;
+
+/// Height of the band above the chart that holds the title and the caption, in displayed pixels.
+const HEAD: u32 = 50;
 
 /// The XML declaration put in front of every file (the labels are UTF-8).
 const XML_HEADER: &str = "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n";
@@ -143,6 +201,10 @@ pub(crate) enum Stroke {
     Dashed,
     /// Grey dotted: guides (limits, asymptotes).
     Dotted,
+    /// Dotted in the `i`-th colour of the palette: a guide that belongs to the curve of that colour.
+    Guide(usize),
+    /// Black dash-dotted: a second kind of guide, told apart from [`Stroke::Dotted`].
+    DashDot,
 }
 
 impl Stroke {
@@ -152,6 +214,8 @@ impl Stroke {
             Stroke::Solid(i) => PALETTE[i % PALETTE.len()],
             Stroke::Dashed => DASHED_MARK,
             Stroke::Dotted => DOTTED_MARK,
+            Stroke::Guide(i) => guide_mark(i),
+            Stroke::DashDot => DASHDOT_MARK,
         };
         ShapeStyle {
             color: color.to_rgba(),
@@ -196,29 +260,46 @@ pub(crate) enum Legend {
     LowerRight,
 }
 
+/// Points marked on a panel (hollow black circles, one legend entry for all of them): values
+/// quoted in the paper, drawn beside the computed curves.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Marks {
+    pub label: String,
+    pub points: Vec<(f64, f64)>,
+}
+
 /// One panel.
+///
+/// Texts (title, caption, axis and legend labels) are written in a small markup: `_{...}` is a
+/// subscript and `^{...}` a superscript, drawn as SVG `tspan`s shifted off the baseline (see
+/// [`rich_text`]).
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Plot {
     /// File name, `fig-<label>[-<panel>].svg`.
     pub file: String,
-    /// Caption printed above the plot.
+    /// What the panel shows, printed above it.
     pub title: String,
+    /// The parameters it is drawn for (law, load, kernel), printed under the title.
+    pub caption: String,
     pub x: Axis,
     pub y: Axis,
     pub curves: Vec<Curve>,
     pub bands: Vec<Band>,
+    pub marks: Option<Marks>,
     pub legend: Legend,
 }
 
 impl Plot {
-    pub fn new(file: &str, title: &str, x: Axis, y: Axis, legend: Legend) -> Self {
+    pub fn new(file: &str, title: &str, caption: &str, x: Axis, y: Axis, legend: Legend) -> Self {
         Self {
             file: file.into(),
             title: title.into(),
+            caption: caption.into(),
             x,
             y,
             curves: Vec::new(),
             bands: Vec::new(),
+            marks: None,
             legend,
         }
     }
@@ -227,6 +308,116 @@ impl Plot {
         self.curves.push(c);
         self
     }
+}
+
+/// Offsets of a subscript and of a superscript from the baseline, and the scripts' size, in
+/// units of the font size of the text they are in.
+const SUB_SHIFT: f64 = 0.25;
+const SUP_SHIFT: f64 = -0.38;
+const SCRIPT_SIZE: f64 = 0.72;
+
+/// The plain text of a markup string (`_{zz}` becomes `zz`): the manifest's title and caption.
+pub(crate) fn plain_text(markup: &str) -> String {
+    let mut out = String::new();
+    let mut rest = markup;
+    while let Some(i) = rest.find(['_', '^']) {
+        out.push_str(&rest[..i]);
+        let after = &rest[i + 1..];
+        match (after.strip_prefix('{'), after.find('}')) {
+            (Some(_), Some(close)) => {
+                out.push_str(&after[1..close]);
+                rest = &after[close + 1..];
+            }
+            _ => {
+                out.push_str(&rest[i..i + 1]);
+                rest = after;
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The body of one `<text>` element (already XML-escaped by plotters) with its markup turned
+/// into `tspan`s: a script is a `tspan` of [`SCRIPT_SIZE`] shifted by `dy` (in user units, from
+/// the element's font size `size`), and the text after it a `tspan` shifted back.
+fn rich_body(body: &str, size: f64) -> String {
+    let mut out = String::new();
+    // Current offset from the baseline, in units of the font size.
+    let mut shift = 0.0;
+    let mut dy_to = |target: f64| {
+        let dy = (target - shift) * size;
+        shift = target;
+        format!("{dy:.2}")
+    };
+    let mut rest = body.trim();
+    while let Some(i) = rest.find(['_', '^']) {
+        let after = &rest[i + 1..];
+        let close = after.find('}');
+        let (true, Some(close)) = (after.starts_with('{'), close) else {
+            // Not markup: keep the character.
+            out.push_str(&rest[..i + 1]);
+            rest = after;
+            continue;
+        };
+        let lead = &rest[..i];
+        if !lead.is_empty() {
+            if out.is_empty() {
+                out.push_str(lead);
+            } else {
+                out.push_str(&format!("<tspan dy=\"{}\">{lead}</tspan>", dy_to(0.0)));
+            }
+        }
+        let target = if rest[i..].starts_with('_') {
+            SUB_SHIFT
+        } else {
+            SUP_SHIFT
+        };
+        out.push_str(&format!(
+            "<tspan dy=\"{}\" font-size=\"{:.2}\">{}</tspan>",
+            dy_to(target),
+            SCRIPT_SIZE * size,
+            &after[1..close]
+        ));
+        rest = &after[close + 1..];
+    }
+    if !rest.is_empty() {
+        out.push_str(&format!("<tspan dy=\"{}\">{rest}</tspan>", dy_to(0.0)));
+    }
+    out
+}
+
+/// Every `<text>` element of an SVG document with its markup drawn as sub- and superscripts.
+pub(crate) fn rich_text(svg: &str) -> String {
+    let mut out = String::with_capacity(svg.len() + svg.len() / 8);
+    let mut rest = svg;
+    while let Some(open) = rest.find("<text") {
+        let Some(tag_end) = rest[open..].find('>').map(|e| e + open + 1) else {
+            break;
+        };
+        let Some(close) = rest[tag_end..].find("</text>").map(|e| e + tag_end) else {
+            break;
+        };
+        let tag = &rest[open..tag_end];
+        let size = tag
+            .split_once("font-size=\"")
+            .and_then(|(_, v)| v.split('"').next())
+            .and_then(|v| v.parse::<f64>().ok())
+            .unwrap_or(16.0);
+        let body = &rest[tag_end..close];
+        if body.contains("_{") || body.contains("^{") {
+            // Renderers drop the spaces at the ends of a tspan (no-break ones too) unless told.
+            out.push_str(&rest[..tag_end - 1]);
+            out.push_str(" xml:space=\"preserve\">");
+            out.push_str(&rich_body(body, size));
+        } else {
+            out.push_str(&rest[..tag_end]);
+            out.push_str(body);
+        }
+        rest = &rest[close..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// Axis range in axis coordinates (log10 for a log axis), fitted to the data if not given.
@@ -494,17 +685,22 @@ pub(crate) fn render(plot: &Plot) -> Result<(String, Manifest), FigureError> {
     // Display the K-times canvas at SIZE (the viewBox keeps the canvas coordinates).
     let canvas = format!("<svg width=\"{}\" height=\"{}\"", SIZE.0 * K, SIZE.1 * K);
     let shown = format!("<svg width=\"{}\" height=\"{}\"", SIZE.0, SIZE.1);
-    let svg = svg
-        .replacen(&canvas, &shown, 1)
-        .replace(DASHED_SVG.0, DASHED_SVG.1)
-        .replace(DOTTED_SVG.0, DOTTED_SVG.1)
-        .replace(CURVE_SVG.0, CURVE_SVG.1)
-        .replace(LEGEND_SVG.0, LEGEND_SVG.1);
+    let mut svg = svg.replacen(&canvas, &shown, 1);
+    for (marker, attrs) in stroke_rewrites() {
+        svg = svg.replace(&marker, &attrs);
+    }
+    let svg = rich_text(
+        &svg.replace(CURVE_SVG.0, CURVE_SVG.1)
+            .replace(LEGEND_SVG.0, LEGEND_SVG.1),
+    );
+    let marks = plot.marks.as_ref().map_or(0, |m| m.points.len());
     let manifest = Manifest {
         file: plot.file.clone(),
-        title: plot.title.clone(),
+        title: plain_text(&plot.title),
+        caption: plain_text(&plot.caption),
         series: clipped.len(),
         legend_entries: clipped.iter().filter(|c| c.label.is_some()).count(),
+        marks,
     };
     Ok((format!("{XML_HEADER}{svg}"), manifest))
 }
@@ -532,8 +728,19 @@ where
     let font = |px: u32| ("sans-serif", f64::from(px * K));
     let root = SVGBackend::with_string(out, (SIZE.0 * K, SIZE.1 * K)).into_drawing_area();
     root.fill(&WHITE).map_err(plot_err)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(&plot.title, font(17))
+    // The title and the caption in a band of their own above the chart, so that no tick label
+    // of the chart can reach them.
+    let (head, body) = root.split_vertically(HEAD * K);
+    let centre = (SIZE.0 * K / 2) as i32;
+    let top = TextStyle::from(font(16)).pos(Pos::new(HPos::Center, VPos::Top));
+    head.draw_text(&plot.title, &top, (centre, (8 * K) as i32))
+        .map_err(plot_err)?;
+    let sub = TextStyle::from(font(13))
+        .color(&RGBColor(60, 60, 60))
+        .pos(Pos::new(HPos::Center, VPos::Top));
+    head.draw_text(&plot.caption, &sub, (centre, (31 * K) as i32))
+        .map_err(plot_err)?;
+    let mut chart = ChartBuilder::on(&body)
         .margin(14 * K)
         .x_label_area_size(52 * K)
         .y_label_area_size(72 * K)
@@ -573,39 +780,132 @@ where
         .light_line_style(TRANSPARENT)
         .draw()
         .map_err(plot_err)?;
-    let mut any_label = false;
     for c in curves {
-        let stroke = c.stroke;
-        let anno = chart
+        chart
             .draw_series(LineSeries::new(
                 c.points.iter().copied(),
-                stroke.style(CURVE_WIDTH),
+                c.stroke.style(CURVE_WIDTH),
             ))
             .map_err(plot_err)?;
-        if let Some(l) = c.label {
-            any_label = true;
-            let sample = stroke.style(LEGEND_WIDTH);
-            anno.label(l).legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + (26 * K) as i32, y)], sample)
-            });
+    }
+    let ring = BLACK.stroke_width(2 * K);
+    if let Some(m) = &plot.marks {
+        chart
+            .draw_series(
+                m.points
+                    .iter()
+                    .map(|&p| Circle::new(p, MARK_RADIUS * K, ring)),
+            )
+            .map_err(plot_err)?;
+    }
+    // The legend: the labelled curves, then the marks (one entry).
+    let mut entries: Vec<(&str, Option<Stroke>)> = curves
+        .iter()
+        .filter_map(|c| c.label.map(|l| (l, Some(c.stroke))))
+        .collect();
+    if let Some(m) = &plot.marks {
+        entries.push((m.label.as_str(), None));
+    }
+    if entries.is_empty() {
+        root.present().map_err(plot_err)?;
+        return Ok(());
+    }
+    let k = K as i32;
+    let (row, sample, gap, pad) = (18 * k, 26 * k, 8 * k, 8 * k);
+    let text_w = entries
+        .iter()
+        .map(|(l, _)| (text_width_em(l) * legend_font_size()).ceil() as i32)
+        .max()
+        .unwrap_or(0);
+    let (w, h) = (
+        pad + sample + gap + text_w + pad,
+        5 * k + row * entries.len() as i32 + 5 * k,
+    );
+    // What the legend would hide: the drawn curves, sampled every few pixels, and the marks.
+    let mut hidden: Vec<(i32, i32, u32)> = Vec::new();
+    for c in curves {
+        let px: Vec<(i32, i32)> = c.points.iter().map(|p| chart.backend_coord(p)).collect();
+        for s in px.windows(2) {
+            let (dx, dy) = (s[1].0 - s[0].0, s[1].1 - s[0].1);
+            let steps = (dx.abs().max(dy.abs()) / (3 * k)).max(1);
+            for j in 0..steps {
+                hidden.push((s[0].0 + dx * j / steps, s[0].1 + dy * j / steps, 1));
+            }
+        }
+        if let Some(&last) = px.last() {
+            hidden.push((last.0, last.1, 1));
         }
     }
-    if any_label {
-        let pos = match plot.legend {
-            Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
-            Legend::UpperRight => SeriesLabelPosition::UpperRight,
-            Legend::LowerLeft => SeriesLabelPosition::LowerLeft,
-            Legend::LowerRight => SeriesLabelPosition::LowerRight,
-        };
-        chart
-            .configure_series_labels()
-            .position(pos)
-            .margin(10 * K)
-            .legend_area_size(34 * K)
-            .label_font(font(14))
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(160, 160, 160).stroke_width(K))
-            .draw()
+    if let Some(m) = &plot.marks {
+        for p in &m.points {
+            let (x, y) = chart.backend_coord(p);
+            hidden.push((x, y, 1000));
+        }
+    }
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    let inset = 10 * k;
+    let (left, right) = (xr.start + inset, xr.end - inset - w);
+    let (top, bottom) = (yr.start + inset, yr.end - inset - h);
+    let (mid_x, mid_y) = ((xr.start + xr.end - w) / 2, (yr.start + yr.end - h) / 2);
+    let preferred = match plot.legend {
+        Legend::UpperLeft => (left, top),
+        Legend::UpperRight => (right, top),
+        Legend::LowerLeft => (left, bottom),
+        Legend::LowerRight => (right, bottom),
+    };
+    let candidates = [
+        preferred,
+        (right, top),
+        (left, top),
+        (right, bottom),
+        (left, bottom),
+        (mid_x, top),
+        (mid_x, bottom),
+        (right, mid_y),
+        (left, mid_y),
+    ];
+    let margin = 4 * k;
+    let cover = |&(bx, by): &(i32, i32)| -> u32 {
+        hidden
+            .iter()
+            .filter(|&&(x, y, _)| {
+                x >= bx - margin && x <= bx + w + margin && y >= by - margin && y <= by + h + margin
+            })
+            .map(|p| p.2)
+            .sum()
+    };
+    // The first place that hides least (min_by_key keeps the first of equal ones).
+    let (bx, by) = candidates
+        .iter()
+        .copied()
+        .min_by_key(|c| cover(c))
+        .unwrap_or(preferred);
+    root.draw(&Rectangle::new(
+        [(bx, by), (bx + w, by + h)],
+        WHITE.mix(0.9).filled(),
+    ))
+    .map_err(plot_err)?;
+    root.draw(&Rectangle::new(
+        [(bx, by), (bx + w, by + h)],
+        RGBColor(160, 160, 160).stroke_width(K),
+    ))
+    .map_err(plot_err)?;
+    let label_style = TextStyle::from(font(LEGEND_FONT)).pos(Pos::new(HPos::Left, VPos::Center));
+    for (i, (label, stroke)) in entries.iter().enumerate() {
+        let y = by + 5 * k + row * i as i32 + row / 2;
+        match stroke {
+            Some(s) => root.draw(&PathElement::new(
+                vec![(bx + pad, y), (bx + pad + sample, y)],
+                s.style(LEGEND_WIDTH),
+            )),
+            None => root.draw(&Circle::new(
+                (bx + pad + sample / 2, y),
+                MARK_RADIUS * K,
+                ring,
+            )),
+        }
+        .map_err(plot_err)?;
+        root.draw_text(label, &label_style, (bx + pad + sample + gap, y))
             .map_err(plot_err)?;
     }
     root.present().map_err(plot_err)?;

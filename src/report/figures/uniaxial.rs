@@ -1,11 +1,12 @@
 //! The figures of section 3 (uniaxial stretch): fig:constitutive, fig:P, fig:results_k,
 //! fig:poisson, fig:geometrical, fig:stiffness.
 
-use super::plot::{Axis, Band, Curve, Legend, Plot, Stroke};
+use super::plot::{Axis, Band, Curve, Legend, Marks, Plot, Stroke};
 use super::{
-    EPS_STARS, ETAS, FigureError, LINEAR_LABEL, Manifest, eps_label, eta_label, write_all,
+    EPS_STARS, ETAS, FigureError, LINEAR_LABEL, Manifest, eps_label, eta_label, kernel_name,
+    write_all,
 };
-use crate::analytic::small_strain::{e0_zz, nu_c};
+use crate::analytic::small_strain::{e0_zz, eta_for_nu_c, nu_c};
 use crate::kinematics::orientation_density;
 use crate::problems::uniaxial::{UniaxialPoint, sweep_uniaxial};
 use crate::{FiberLaw, Kernel, PaperLaw};
@@ -22,7 +23,9 @@ const SWEEP: usize = 120;
 /// Anisotropies of fig:P.
 const KS: [f64; 5] = [1.0, 1.5, 2.0, 3.0, 5.0];
 
-const X_LABEL: &str = "(λ_z − 1)/ε*";
+const X_LABEL: &str = "(λ_{z} − 1)/ε*";
+/// The kernel of every uniaxial solve.
+const KERNEL: Kernel = Kernel::Virial;
 
 /// One equilibrium path: a legend label, a stroke, and the sweep with its stretch scale.
 struct Path1 {
@@ -43,7 +46,7 @@ impl Path1 {
             label,
             stroke,
             scale,
-            points: sweep_uniaxial(&law, Kernel::Virial, SWEEP, scale)?,
+            points: sweep_uniaxial(&law, KERNEL, SWEEP, scale)?,
         })
     }
 
@@ -76,16 +79,25 @@ fn family(laws: &[(PaperLaw, String)]) -> Result<Vec<Path1>, FigureError> {
     Ok(out)
 }
 
+/// Caption of a panel of solved paths: the fixed parameter, the varied one, the reference and
+/// the kernel.
+fn caption(fixed: &str, varied: &str) -> String {
+    format!(
+        "{fixed}, {varied} varied; dashed: linear, stretch rescaled by 0.3; {}",
+        kernel_name(KERNEL)
+    )
+}
+
 fn panel(
     file: &str,
     title: &str,
-    x: Axis,
-    y: Axis,
+    caption: &str,
+    axes: (Axis, Axis),
     legend: Legend,
     paths: &[Path1],
     f: impl Fn(&UniaxialPoint, f64) -> (f64, f64) + Copy,
 ) -> Plot {
-    let mut p = Plot::new(file, title, x, y, legend);
+    let mut p = Plot::new(file, title, caption, axes.0, axes.1, legend);
     for path in paths {
         p.curve(path.curve(f));
     }
@@ -99,17 +111,22 @@ fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// fig:constitutive, the single-fiber law `T(e)/c0` for several `eta` at `eps* = 0.3`.
+/// fig:constitutive, the single-fiber law `T(e)/c0` for several `eta` at `eps* = 0.3`, from
+/// `e = -0.3` up to the lock `e = eps*` (where the taut branch diverges; dotted).
 fn constitutive() -> Result<Plot, FigureError> {
-    let (lo, hi) = (-0.3, 0.2);
-    let grid: Vec<f64> = (0..=260)
-        .map(|i| lo + (hi - lo) * i as f64 / 260.0)
+    let (lo, hi) = (-0.3, EPS_FIXED);
+    let n = 400;
+    // Up to the last representable strain below the lock: the curve leaves the box on its way.
+    let grid: Vec<f64> = (0..n)
+        .map(|i| lo + (hi - lo) * i as f64 / n as f64)
+        .chain(std::iter::once(hi * (1.0 - 1e-9)))
         .collect();
     let mut p = Plot::new(
         "fig-constitutive.svg",
-        "fig:constitutive — single-fiber tension, ε* = 0.3 (taut branch common to all η)",
-        Axis::lin("fiber strain ε_f", lo, hi),
-        Axis::lin("T(ε_f)/c₀", -0.35, 2.0),
+        "Single-fiber tension T(ε_{f})/c_{0}",
+        "ε* = 0.3, η varied (the taut branch is common to all η); shaded: buckled (blue), taut (red)",
+        Axis::lin("fiber strain ε_{f}", lo, 1.07 * hi),
+        Axis::lin("T(ε_{f})/c_{0}", -0.35, 4.0),
         Legend::UpperLeft,
     );
     p.bands.push(Band {
@@ -119,7 +136,7 @@ fn constitutive() -> Result<Plot, FigureError> {
     });
     p.bands.push(Band {
         x0: 0.0,
-        x1: hi,
+        x1: 1.07 * hi,
         color: RGBColor(220, 40, 40),
     });
     let tension = |law: &PaperLaw, e: f64| {
@@ -137,6 +154,11 @@ fn constitutive() -> Result<Plot, FigureError> {
     let lin = PaperLaw::material_linear();
     let pts = grid.iter().map(|&e| (e, tension(&lin, e))).collect();
     p.curve(Curve::new(LINEAR_LABEL, Stroke::Dashed, pts));
+    p.curve(Curve::new(
+        "lock ε_{f} = ε* = 0.3",
+        Stroke::Dotted,
+        vec![(hi, -0.35), (hi, 4.0)],
+    ));
     Ok(p)
 }
 
@@ -144,7 +166,8 @@ fn constitutive() -> Result<Plot, FigureError> {
 fn orientation() -> Plot {
     let mut p = Plot::new(
         "fig-P.svg",
-        "fig:P — orientation density P̃(α̃) for several k",
+        "Deformed orientation density P̃(α̃)",
+        "eq:Palpha for several anisotropies k = λ_{z}/λ_{x} (kinematics only: no fiber law)",
         Axis::lin("α̃ (rad)", -FRAC_PI_2, FRAC_PI_2),
         Axis::lin("P̃(α̃)", 0.0, 1.75),
         Legend::UpperRight,
@@ -172,6 +195,7 @@ fn against_eta(
     let mut p = Plot::new(
         file,
         title,
+        "small stretch λ_{z} → 1: independent of ε* and of the kernel",
         Axis::log("η", 0.01, 1.0),
         y,
         Legend::UpperRight,
@@ -204,112 +228,119 @@ fn plots() -> Result<Vec<Plot>, FigureError> {
             .collect::<Result<Vec<_>, FigureError>>()?,
     )?;
     let x = || Axis::lin(X_LABEL, 0.0, 1.0);
-    let k_axis = || Axis::log("k = λ_z/λ_x", 1.0, 1e6);
-    let rho_axis = || Axis::lin("ρ/ρ₀", 0.8, 3.0);
-    let e_axis = || Axis::log("E_zz/ρ₀c₀", 0.1, 1e5);
+    let k_axis = || Axis::log("k = λ_{z}/λ_{x}", 1.0, 1e6);
+    let e_axis = || Axis::log("E_{zz}/ρ_{0}c_{0}", 0.1, 1e5);
+    let at_eta = caption("η = 0.05", "ε*");
+    let at_eps = caption("ε* = 0.3", "η");
     let mut out = vec![constitutive()?, orientation()];
     out.push(panel(
         "fig-results_k-a.svg",
-        "fig:results_k (a) — anisotropy k, η = 0.05",
-        x(),
-        k_axis(),
+        "(a) Anisotropy k against the rescaled stretch",
+        &at_eta,
+        (x(), k_axis()),
         Legend::UpperLeft,
         &by_eps,
         |p, x| (x, p.k),
     ));
     out.push(panel(
         "fig-results_k-b.svg",
-        "fig:results_k (b) — anisotropy k, ε* = 0.3",
-        x(),
-        k_axis(),
+        "(b) Anisotropy k against the rescaled stretch",
+        &at_eps,
+        (x(), k_axis()),
         Legend::UpperLeft,
         &by_eta,
         |p, x| (x, p.k),
     ));
     out.push(panel(
         "fig-poisson-a.svg",
-        "fig:poisson (a) — Poisson ratio, η = 0.05",
-        x(),
-        Axis::lin("ν", 0.0, 5.5),
+        "(a) Poisson ratio ν against the rescaled stretch",
+        &at_eta,
+        (x(), Axis::lin("ν", 0.0, 5.5)),
         Legend::UpperLeft,
         &by_eps,
         |p, x| (x, p.nu),
     ));
     out.push(panel(
         "fig-poisson-b.svg",
-        "fig:poisson (b) — Poisson ratio, ε* = 0.3",
-        x(),
-        Axis::lin("ν", 0.0, 7.0),
+        "(b) Poisson ratio ν against the rescaled stretch",
+        &at_eps,
+        (x(), Axis::lin("ν", 0.0, 7.0)),
         Legend::UpperLeft,
         &by_eta,
         |p, x| (x, p.nu),
     ));
-    out.push(against_eta(
+    let mut poisson_c = against_eta(
         "fig-poisson-c.svg",
-        "fig:poisson (c) — small-stretch Poisson ratio ν_c(η)",
-        Axis::lin("ν_c", 0.0, 3.6),
-        "ν_c(η)",
+        "(c) Small-stretch Poisson ratio ν_{c}(η)",
+        Axis::lin("ν_{c}", 0.0, 3.6),
+        "ν_{c}(η)",
         nu_c::<f64>,
-    )?);
+    )?;
+    let eta_one = eta_for_nu_c(1.0)?;
+    poisson_c.marks = Some(Marks {
+        label: format!("ν_{{c}} = 1 at η = (4 − π)/(4 + π) = {eta_one:.4}"),
+        points: vec![(eta_one, 1.0)],
+    });
+    out.push(poisson_c);
     out.push(panel(
         "fig-geometrical-a.svg",
-        "fig:geometrical (a) — nematic order S, ε* = 0.3",
-        x(),
-        Axis::lin("S", 0.0, 1.0),
+        "(a) Nematic order S against the rescaled stretch",
+        &at_eps,
+        (x(), Axis::lin("S", 0.0, 1.0)),
         Legend::UpperLeft,
         &by_eta,
         |p, x| (x, p.s),
     ));
     out.push(panel(
         "fig-geometrical-b.svg",
-        "fig:geometrical (b) — density ratio, ε* = 0.3",
-        x(),
-        rho_axis(),
+        "(b) Density ratio ρ/ρ_{0} against the rescaled stretch",
+        &at_eps,
+        (x(), Axis::log("ρ/ρ_{0}", 0.8, 1e6)),
         Legend::UpperLeft,
         &by_eta,
         |p, x| (x, p.rho),
     ));
     out.push(panel(
         "fig-geometrical-c.svg",
-        "fig:geometrical (c) — buckled fraction f_b, ε* = 0.3",
-        x(),
-        Axis::lin("f_b", 0.25, 1.0),
+        "(c) Buckled fraction f_{b} against the rescaled stretch",
+        &at_eps,
+        (x(), Axis::lin("f_{b}", 0.25, 1.0)),
         Legend::UpperRight,
         &by_eta,
         |p, x| (x, p.fb),
     ));
     out.push(panel(
         "fig-geometrical-d.svg",
-        "fig:geometrical (d) — density ratio vs order, ε* = 0.3",
-        Axis::lin("S", 0.0, 1.0),
-        rho_axis(),
+        "(d) Density ratio against order, traced in λ_{z}",
+        &at_eps,
+        (Axis::lin("S", 0.0, 1.0), Axis::log("ρ/ρ_{0}", 0.8, 1e3)),
         Legend::UpperLeft,
         &by_eta,
         |p, _| (p.s, p.rho),
     ));
     out.push(panel(
         "fig-stiffness-a.svg",
-        "fig:stiffness (a) — axial modulus E_zz, ε* = 0.3",
-        x(),
-        e_axis(),
+        "(a) Axial modulus E_{zz} against the rescaled stretch",
+        &at_eps,
+        (x(), e_axis()),
         Legend::UpperLeft,
         &by_eta,
         |p, x| (x, p.e_zz),
     ));
     out.push(panel(
         "fig-stiffness-b.svg",
-        "fig:stiffness (b) — axial modulus vs order, ε* = 0.3",
-        Axis::lin("S", 0.0, 1.0),
-        e_axis(),
+        "(b) Axial modulus E_{zz} against order, traced in λ_{z}",
+        &at_eps,
+        (Axis::lin("S", 0.0, 1.0), e_axis()),
         Legend::UpperLeft,
         &by_eta,
         |p, _| (p.s, p.e_zz),
     ));
     out.push(against_eta(
         "fig-stiffness-c.svg",
-        "fig:stiffness (c) — small-stretch modulus E⁰_zz(η)",
-        Axis::lin("E⁰_zz/ρ₀c₀", 0.0, 0.4),
-        "E⁰_zz(η)",
+        "(c) Small-stretch modulus E^{0}_{zz}(η)",
+        Axis::lin("E^{0}_{zz}/ρ_{0}c_{0}", 0.0, 0.4),
+        "E^{0}_{zz}(η)",
         e0_zz::<f64>,
     )?);
     Ok(out)
