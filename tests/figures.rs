@@ -381,8 +381,8 @@ fn check_file(dir: &Path, m: &Manifest) {
         }
     }
     // Axis labels, tick labels, legend, caption: text with no NaN or inf in it.
-    let texts = doc.matches("<text").count();
-    assert!(texts >= 8, "{}: {texts} texts", m.file);
+    let n_texts = doc.matches("<text").count();
+    assert!(n_texts >= 8, "{}: {n_texts} texts", m.file);
     for bad in ["NaN", "inf<", ">inf"] {
         assert!(!doc.contains(bad), "{}: contains {bad}", m.file);
     }
@@ -478,7 +478,8 @@ fn every_panel_is_rendered_as_well_formed_svg() {
     // Panels whose curve count is fixed by the captions' parameter sets (6 eta or 4 eps*, 4
     // contractions, and the material-linear reference).
     let series = |f: &str| manifests.iter().find(|m| m.file == f).unwrap().series;
-    assert_eq!(series("fig-constitutive.svg"), 7);
+    // fig:constitutive: six eta, the linear law and the lock.
+    assert_eq!(series("fig-constitutive.svg"), 8);
     assert_eq!(series("fig-P.svg"), 5);
     assert_eq!(series("fig-results_k-a.svg"), 5);
     assert_eq!(series("fig-results_k-b.svg"), 7);
@@ -487,6 +488,131 @@ fn every_panel_is_rendered_as_well_formed_svg() {
     assert_eq!(series("fig-cell_fields-a.svg"), 5);
     assert_eq!(series("fig-cell_fields-f.svg"), 5);
     assert_eq!(series("fig-cell_modulus-d.svg"), 5);
+    assert_eq!(series("fig-cell_fields-d-unit.svg"), 7);
+    panel_checks(&tmp.0, &manifests);
+}
+
+/// The file's texts and the manifest of one panel.
+fn panel<'a>(
+    dir: &Path,
+    manifests: &'a [Manifest],
+    file: &str,
+) -> (String, Vec<Text>, &'a Manifest) {
+    let doc = std::fs::read_to_string(dir.join(file)).unwrap();
+    let ts = texts(&doc);
+    (doc, ts, manifests.iter().find(|m| m.file == file).unwrap())
+}
+
+/// The defects of issue 9, panel by panel.
+fn panel_checks(dir: &Path, manifests: &[Manifest]) {
+    // Every panel whose numbers come from a stress names its kernel; the cell panels all do.
+    for m in manifests {
+        let solved = [
+            "results_k",
+            "poisson-a",
+            "poisson-b",
+            "geometrical",
+            "stiffness-a",
+        ]
+        .iter()
+        .any(|f| m.file.contains(f))
+            || m.file.contains("stiffness-b")
+            || m.file.starts_with("fig-cell");
+        if solved {
+            assert!(m.caption.contains("kernel"), "{}: {:?}", m.file, m.caption);
+        }
+        if m.file.ends_with("-unit.svg") {
+            assert!(m.caption.contains("unit kernel"), "{}", m.file);
+            assert!(
+                m.marks >= 2,
+                "{}: the paper's values are not marked",
+                m.file
+            );
+        }
+    }
+    // fig:constitutive: the law is drawn up to its lock eps* = 0.3 (the x axis reaches it, the
+    // lock is in the legend).
+    let (_, ts, _) = panel(dir, manifests, "fig-constitutive.svg");
+    let (_, x) = ticks(&ts);
+    assert!(x.iter().any(|&v| v >= 0.3), "x ticks {x:?}");
+    assert!(ts.iter().any(|t| t.plain().starts_with("lock")));
+    // fig:geometrical (b), (d): the density diverges at the lock; log axes reach far beyond the
+    // old clip at rho = 3.
+    for f in ["fig-geometrical-b.svg", "fig-geometrical-d.svg"] {
+        let (_, ts, _) = panel(dir, manifests, f);
+        let (y, _) = ticks(&ts);
+        let top = y.iter().copied().fold(0.0, f64::max);
+        assert!(top >= 1000.0, "{f}: y ticks {y:?}");
+        // Log: the ticks are spaced by ratios, not differences (1, 10, 100, ... or 1, 2, 5).
+        assert!(
+            y.contains(&1.0) && y.contains(&10.0) && y.contains(&100.0),
+            "{f}: {y:?}"
+        );
+    }
+    // fig:poisson (c): the point nu_c = 1 at eta = (4 - pi)/(4 + pi) is marked and named.
+    let (_, ts, m) = panel(dir, manifests, "fig-poisson-c.svg");
+    assert_eq!(m.marks, 1);
+    let eta_one = (4.0 - std::f64::consts::PI) / (4.0 + std::f64::consts::PI);
+    let named = format!("(4 − π)/(4 + π) = {eta_one:.4}");
+    assert!(ts.iter().any(|t| t.plain().contains(&named)), "{named}");
+    // fig:cell_fields (a): the two slope guides are stroked differently from each other and from
+    // every curve.
+    let (doc, _, m) = panel(dir, manifests, "fig-cell_fields-a.svg");
+    let strokes: Vec<(String, Option<String>)> = parse(&doc)
+        .unwrap()
+        .iter()
+        .filter(|e| e.name == "polyline" && attr(&e.attrs, "class") == Some("curve"))
+        .map(|e| {
+            (
+                attr(&e.attrs, "stroke").unwrap().to_string(),
+                attr(&e.attrs, "stroke-dasharray").map(str::to_string),
+            )
+        })
+        .collect();
+    assert_eq!(strokes.len(), m.series);
+    for (i, a) in strokes.iter().enumerate() {
+        for b in &strokes[i + 1..] {
+            assert_ne!(a, b, "two curves of fig-cell_fields-a look alike");
+        }
+    }
+    // fig:cell_fields (c): Sigma_rr is already reduced by rho0 c0; the label says it once.
+    let (_, ts, _) = panel(dir, manifests, "fig-cell_fields-c.svg");
+    let labels: Vec<String> = ts
+        .iter()
+        .filter(|t| attr(&t.attrs, "transform").is_some())
+        .map(Text::plain)
+        .collect();
+    assert_eq!(labels, ["Σrr(Rc)"]);
+    assert!(ts.iter().all(|t| !t.plain().contains("ρ0c0")));
+}
+
+/// The text checks catch what they are for: the title over the top tick label of the old
+/// fig:constitutive (two elements copied from the file written before issue 9), a `λ_z` read
+/// as markup left over, and a real subscript.
+#[test]
+fn the_text_checks_catch_the_old_defects() {
+    let old = concat!(
+        "<text x=\"960\" y=\"47\" dy=\"0.76em\" text-anchor=\"middle\" font-size=\"41.129\">\n",
+        "fig:constitutive — single-fiber tension, ε* = 0.3 (taut branch common to all η)\n</text>",
+        "<text x=\"228\" y=\"93\" dy=\"0.5ex\" text-anchor=\"end\" font-size=\"33.871\">\n2\n</text>",
+        "<text x=\"42\" y=\"652\" dy=\"0.76em\" text-anchor=\"middle\" font-size=\"41.129\" ",
+        "transform=\"rotate(270, 42, 652)\">\nT(ε_f)/c₀\n</text>",
+    );
+    let ts = texts(old);
+    assert_eq!(ts.len(), 3);
+    assert!(overlap(ts[0].bbox(), ts[1].bbox()));
+    assert!(!overlap(ts[1].bbox(), ts[2].bbox()));
+    assert!(ts[2].plain().contains('_') && !ts[2].has_script());
+    // The rotated label stands upright on its anchor: narrow and tall.
+    let b = ts[2].bbox();
+    assert!(b.2 - b.0 < 50.0 && b.3 - b.1 > 200.0, "{b:?}");
+    let new = "<text x=\"1\" y=\"50\" font-size=\"30\">R<tspan dy=\"7.5\" font-size=\"21.6\">c</tspan></text>";
+    let t = &texts(new)[0];
+    assert_eq!(t.plain(), "Rc");
+    assert!(t.has_script());
+    assert_eq!(tick_value("10⁻⁴"), Some(1e-4));
+    assert_eq!(tick_value("2·10⁵"), Some(2e5));
+    assert_eq!(tick_value("−0.05"), Some(-0.05));
 }
 
 #[test]

@@ -295,7 +295,7 @@ fn plots() -> Result<Vec<Plot>, FigureError> {
         "fig-geometrical-b.svg",
         "(b) Density ratio ρ/ρ_{0} against the rescaled stretch",
         &at_eps,
-        (x(), Axis::log("ρ/ρ_{0}", 0.8, 1e6)),
+        (x(), Axis::log("ρ/ρ_{0}", 0.8, 1e3)),
         Legend::UpperLeft,
         &by_eta,
         |p, x| (x, p.rho),
