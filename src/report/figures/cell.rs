@@ -491,26 +491,36 @@ mod tests {
     use super::*;
 
     /// The marked values of the unit-kernel panels lie on the computed curves at `R = Rc`
-    /// within the slack of a two-decimal quote (0.006, as in tests/cell.rs: `k` and `rho` are
-    /// printed from the rounded `lambda_r`), and each mark is one the paper quotes.
+    /// within the rounding of the paper's two-decimal quotes: 0.005 for `lambda_r` and `S`;
+    /// `k = lambda_r/lambda_phi` and `rho = 1/(lambda_r lambda_phi)` the paper prints from the
+    /// rounded `lambda_r` (tests/cell.rs), so theirs adds that rounding carried through,
+    /// `0.005 k/lambda_r <= 0.0072`: 0.0125 in all.
     #[test]
     fn quoted_marks_sit_on_the_unit_kernel_curves() {
         let plots = plots().unwrap();
         let marked: Vec<&Plot> = plots.iter().filter(|p| p.marks.is_some()).collect();
         assert_eq!(marked.len(), 4);
+        let (direct, derived) = (0.005, 0.0125);
         for p in marked {
             assert!(p.caption.contains("unit kernel"), "{}", p.file);
+            let (tx, ty) = match p.file.as_str() {
+                "fig-cell_fields-d-unit.svg" => (0.0, derived),
+                "fig-cell_stretch-unit.svg" | "fig-cell_order-a-unit.svg" => (0.0, direct),
+                "fig-cell_order-d-unit.svg" => (direct, derived),
+                other => panic!("unexpected marked panel {other}"),
+            };
             for &(x, y) in &p.marks.as_ref().unwrap().points {
-                // The start (R = Rc) of the nearest curve.
-                let gap = p
-                    .curves
-                    .iter()
-                    .map(|c| {
-                        let (cx, cy) = c.points[0];
-                        (cx - x).abs().max((cy - y).abs())
-                    })
-                    .fold(f64::INFINITY, f64::min);
-                assert!(gap < 0.006, "{}: mark ({x}, {y}) is {gap} off", p.file);
+                // The start (R = Rc) of some curve.
+                let hit = p.curves.iter().any(|c| {
+                    let (cx, cy) = c.points[0];
+                    (cx - x).abs() <= tx && (cy - y).abs() <= ty
+                });
+                let starts: Vec<_> = p.curves.iter().map(|c| c.points[0]).collect();
+                assert!(
+                    hit,
+                    "{}: mark ({x}, {y}) off every curve start {starts:?}",
+                    p.file
+                );
             }
         }
     }

@@ -931,6 +931,28 @@ mod tests {
     }
 
     #[test]
+    fn markup_becomes_shifted_tspans() {
+        assert_eq!(plain_text("E^{0}_{zz}/ρ_{0}c_{0}"), "E0zz/ρ0c0");
+        assert_eq!(plain_text("a_b ^ c"), "a_b ^ c");
+        // Sub then super then back to the baseline: the shifts add up to zero.
+        let body = rich_body("E^{0}_{zz}/ρ", 10.0);
+        assert_eq!(
+            body,
+            "E<tspan dy=\"-3.80\" font-size=\"7.20\">0</tspan>\
+             <tspan dy=\"6.30\" font-size=\"7.20\">zz</tspan>\
+             <tspan dy=\"-2.50\">/ρ</tspan>"
+        );
+        let svg = "<text font-size=\"10\">\nR_{c}\n</text><text font-size=\"10\">\nx\n</text>";
+        assert_eq!(
+            rich_text(svg),
+            "<text font-size=\"10\" xml:space=\"preserve\">R<tspan dy=\"2.50\" font-size=\"7.20\">c</tspan></text>\
+             <text font-size=\"10\">\nx\n</text>"
+        );
+        // Scripts count at their size: 3 characters and 2 scripts.
+        assert!((text_width_em("R_{cc}") - 0.6 * (1.0 + 2.0 * SCRIPT_SIZE)).abs() < 1e-12);
+    }
+
+    #[test]
     fn log_ticks_fit_the_range() {
         assert_eq!(
             log_ticks(0.01, 1.0),
