@@ -1,9 +1,17 @@
 //! The plotting layer of the figure generator: a small description of one panel ([`Plot`]:
-//! axes, curves, shaded bands) and its rendering to one SVG document with plotters.
+//! title, caption, axes, curves, shaded bands, marked points) and its rendering to one SVG
+//! document with plotters.
+//!
+//! Layout: the title and the caption (the parameters) sit in a band of their own above the
+//! chart, so no tick label can reach them; the legend is drawn here, not by plotters (whose text
+//! widths count bytes, so Greek letters come out twice as wide), at the first of a few places
+//! inside the chart that hides least of the curves and none of the marks. Texts are written in a
+//! small markup (`_{..}` subscript, `^{..}` superscript) that becomes shifted `tspan`s.
 //!
 //! Every curve becomes exactly one `<polyline class="curve">` (plotters' SVG backend emits one
-//! polyline per path), and every legend entry one `<polyline class="legend-sample">`; the axis
-//! lines and ticks are the remaining polylines. Dashed and dotted strokes are written as one
+//! polyline per path), and every legend entry of a curve one `<polyline class="legend-sample">`;
+//! a marked point is a `<circle>`, and the marks' legend sample one more; the axis lines and
+//! ticks are the remaining polylines. Dashed and dotted strokes are written as one
 //! polyline with a `stroke-dasharray` attribute: plotters' own dashed series cut a curve into one
 //! polyline per dash, which would make the file larger and the curve count unreadable. Curves are
 //! drawn in a marker colour and the colour is rewritten afterwards (see [`Stroke`]).
@@ -251,7 +259,8 @@ pub(crate) struct Band {
     pub color: RGBColor,
 }
 
-/// Where the legend goes.
+/// Where the legend goes first; it moves to another corner or edge of the chart when that hides
+/// less of the curves.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Legend {
     UpperLeft,
