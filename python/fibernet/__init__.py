@@ -1,0 +1,67 @@
+"""fibernet: the affine statistical model of planar fiber networks, for NumPy users.
+
+The model of Haimov, Koren, Lesman, Selinger and Shokef: every fiber direction ``n`` maps
+affinely under the deformation ``F``, so a fiber is strained by ``e = |F n| - 1`` and carries the
+tension ``T(e)`` of its law (soft when buckled, ``T = eta e`` for ``e < 0``; stiffening toward a
+limiting strain, ``T = e/(1 - e/eps*)^2``). The network stress is the orientation average of fiber
+tensions, and equilibrium fixes the deformation: the lateral stretch of uniaxial stretch, the
+radial map around a contracting cell.
+
+Start with a law and a model::
+
+    import fibernet
+    model = fibernet.Model(fibernet.PaperLaw(0.05, 0.3))
+    p = model.uniaxial(reduced=0.5)       # one point: floats
+    sweep = model.sweep(200)              # 200 points: float64 arrays
+    cell = model.cell(contraction=0.3)    # the cell, fields at 50 radii
+    fibernet.limits(eta=[0.01, 0.1, 1.0]).n   # vectorised over laws
+
+Results carry the command line's JSON keys as attributes and as mapping keys
+(``p.nu == p["nu"]``, ``p.to_dict()``). Bad input raises ``fibernet.FiberError``, a
+``ValueError`` with the command line's one-line message. Everything pickles (``Model``, the laws,
+the results, ``Cell``), so models can be sent to worker processes (see ``examples/``).
+"""
+
+from ._core import (
+    Cell,
+    CellCurve,
+    CellFields,
+    CellPoint,
+    FarFieldCurve,
+    FiberError,
+    Figure,
+    Limits,
+    LinearLaw,
+    Model,
+    NearLock,
+    PaperLaw,
+    SmallStretchSeries,
+    UniaxialPoint,
+    __version__,
+    far_field,
+    figures,
+    limits,
+    topics,
+)
+
+__all__ = [
+    "Cell",
+    "CellCurve",
+    "CellFields",
+    "CellPoint",
+    "FarFieldCurve",
+    "FiberError",
+    "Figure",
+    "Limits",
+    "LinearLaw",
+    "Model",
+    "NearLock",
+    "PaperLaw",
+    "SmallStretchSeries",
+    "UniaxialPoint",
+    "__version__",
+    "far_field",
+    "figures",
+    "limits",
+    "topics",
+]

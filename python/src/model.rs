@@ -1,0 +1,572 @@
+//! `Model(law, kernel)`, the façade, and `Cell`, a solved cell problem that knows its model.
+
+use crate::arrays::{broadcast, float, opt, out};
+use crate::errors::{IntoPy, argument, detached};
+use crate::laws::{extract_law, law_object, py_float};
+use crate::records::{
+    CellCurve, CellFields, CellPoint, CurvePoint, FarFieldCurve, Limits, NearLock,
+    SmallStretchSeries, UniaxialPoint,
+};
+use fibernet::{CellLoad, CellOptions, Kernel, Law, Model, Outer, PaperLaw, Stretch, SweepOptions};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
+
+/// The kernel named `name`.
+pub fn parse_kernel(name: &str) -> PyResult<Kernel> {
+    match name {
+        "virial" => Ok(Kernel::Virial),
+        "unit" => Ok(Kernel::Unit),
+        other => Err(argument(format!(
+            "invalid value '{other}' for 'kernel' [possible values: virial, unit]"
+        ))),
+    }
+}
+
+/// The name of `kernel`.
+pub fn kernel_name(kernel: Kernel) -> &'static str {
+    match kernel {
+        Kernel::Virial => "virial",
+        Kernel::Unit => "unit",
+    }
+}
+
+/// A fiber law and a stress kernel: the whole affine model of one network.
+///
+/// Under `F` a fiber of direction `n` is strained by `e = |F n| - 1` and carries `T(e)`; the
+/// stress is the orientation average `Sigma = (1/pi) int T(e) m m / |m|^p da`, `m = F n(a)`,
+/// with `p = 1` for `kernel="virial"` (the printed virial form, the default) or `p = 2` for
+/// `kernel="unit"` (which reproduces the paper's quoted cell values). Every problem of the model
+/// is a method; loops over arrays run in Rust without the GIL.
+#[pyclass(name = "Model", module = "fibernet", frozen, eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PyModel {
+    /// The model.
+    pub inner: Model<Law>,
+}
+
+/// The cell's load and options, kept to rebuild it when unpickled.
+#[derive(Debug, Clone, Copy)]
+struct CellArgs {
+    load: CellLoad,
+    outer: Outer,
+    opts: CellOptions,
+}
+
+#[pymethods]
+impl PyModel {
+    #[new]
+    #[pyo3(signature = (law, kernel = "virial"))]
+    fn new(law: &Bound<'_, PyAny>, kernel: &str) -> PyResult<Self> {
+        let law = extract_law(law)?;
+        let kernel = parse_kernel(kernel)?;
+        Ok(Self {
+            inner: Model::new(law).py()?.with_kernel(kernel),
+        })
+    }
+
+    /// The fiber law.
+    #[getter]
+    fn law(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        law_object(py, *self.inner.law())
+    }
+
+    /// The stress kernel, `"virial"` or `"unit"`.
+    #[getter]
+    fn kernel(&self) -> &'static str {
+        kernel_name(self.inner.kernel())
+    }
+
+    /// Principal stresses `(Sigma_11, Sigma_22)` of `F = diag(l1, l2)` (numbers or arrays,
+    /// broadcast together), in units of `rho0 c0`.
+    fn stress(
+        &self,
+        py: Python<'_>,
+        l1: &Bound<'_, PyAny>,
+        l2: &Bound<'_, PyAny>,
+    ) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
+        let b = broadcast(&[("l1", l1), ("l2", l2)])?;
+        let m = self.inner;
+        let (c1, c2) = (&b.columns[0], &b.columns[1]);
+        let s = detached(py, || {
+            c1.iter()
+                .zip(c2)
+                .map(|(&a, &b)| m.stress(a, b))
+                .collect::<Result<Vec<_>, _>>()
+        })?;
+        Ok((
+            out(py, &b.shape, s.iter().map(|s| s.s11).collect())?,
+            out(py, &b.shape, s.iter().map(|s| s.s22).collect())?,
+        ))
+    }
+
+    /// Uniaxial stretch with traction-free sides: the lateral stretch `lx` solves
+    /// `Sigma_xx(lz, lx) = 0` at the axial stretch `lz`, given as exactly one of
+    /// `stretch=lz` in `(1, 1 + eps*)`, `reduced=X = (lz - 1)/eps*` in `(0, 1)` (needs a lock) or
+    /// `strain=lz - 1 > 0`. A number gives a `UniaxialPoint` of floats, an array a
+    /// `UniaxialPoint` of arrays of its shape (each point solved on its own).
+    #[pyo3(signature = (stretch = None, reduced = None, strain = None))]
+    fn uniaxial(
+        &self,
+        py: Python<'_>,
+        stretch: Option<&Bound<'_, PyAny>>,
+        reduced: Option<&Bound<'_, PyAny>>,
+        strain: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<UniaxialPoint> {
+        let (name, obj, make): (&str, _, fn(f64) -> Stretch) = match (stretch, reduced, strain) {
+            (Some(o), None, None) => ("stretch", o, Stretch::Axial),
+            (None, Some(o), None) => ("reduced", o, Stretch::Reduced),
+            (None, None, Some(o)) => ("strain", o, Stretch::Strain),
+            _ => {
+                return Err(argument(
+                    "uniaxial takes exactly one of stretch=, reduced=, strain=",
+                ));
+            }
+        };
+        let b = broadcast(&[(name, obj)])?;
+        let m = self.inner;
+        let col = &b.columns[0];
+        let pts = detached(py, || {
+            col.iter()
+                .map(|&x| m.uniaxial(make(x)))
+                .collect::<Result<Vec<_>, _>>()
+        })?;
+        match &b.shape {
+            None => Ok(UniaxialPoint::of(py, &pts[0])),
+            Some(s) => UniaxialPoint::of_many(py, s, &pts),
+        }
+    }
+
+    /// A uniaxial sweep of `n` points from small stretch to the lock, as `fibernet uniaxial
+    /// --sweep n`: `lz - 1 = scale X_i`, `X_i = sin^2(pi (i - 1/2)/(2 n))` (denser near both
+    /// ends), `scale = max_strain` or `eps*`. Each point continues from the previous one. Returns a
+    /// `UniaxialPoint` of 1-d arrays of length `n`.
+    #[pyo3(signature = (n = 100, max_strain = None))]
+    fn sweep(&self, py: Python<'_>, n: usize, max_strain: Option<f64>) -> PyResult<UniaxialPoint> {
+        if max_strain.is_none() && self.inner.law().eps_star().is_infinite() {
+            // The command line's own check (its message), before the library's.
+            return Err(argument(
+                "--sweep needs a finite --eps-star or a --max-strain (a number > 0)",
+            ));
+        }
+        let m = self.inner;
+        let opts = SweepOptions {
+            points: n,
+            max_strain: max_strain.or(Some(m.law().eps_star())),
+        };
+        let pts = detached(py, || m.sweep(&opts))?;
+        UniaxialPoint::of_many(py, &[pts.len()], &pts)
+    }
+
+    /// The contracting cell of radius `Rc` in a sheet: the radial map `r(R)` solves
+    /// eq:cell_ode, `d(R Sigma_rr)/dR = Sigma_pp` in reference coordinates, with
+    /// `r(Rc) = Rc - uc` (`contraction=uc/Rc` in `(0, 1)`) or `Sigma_rr(Rc) = T`
+    /// (`traction=T > 0`), and `r -> R` far out (`outer=None`, the infinite sheet, where
+    /// `u ~ -A R^-n`) or `r(R_out) = R_out` (`outer=R_out/Rc > 1`). Fields are sampled at
+    /// `points` radii log-spaced over `[1, r_max]` (`r_max` defaults to 100, or `outer`);
+    /// `far_start` is where the inward integration starts (`R/Rc`, infinite sheet). Defaults are
+    /// those of `fibernet cell`.
+    #[pyo3(signature = (contraction = None, traction = None, outer = None, points = 50, r_max = None, far_start = 1e5, rtol = 1e-13))]
+    #[allow(clippy::too_many_arguments)]
+    fn cell(
+        slf: &Bound<'_, Self>,
+        contraction: Option<f64>,
+        traction: Option<f64>,
+        outer: Option<f64>,
+        points: usize,
+        r_max: Option<f64>,
+        far_start: f64,
+        rtol: f64,
+    ) -> PyResult<PyCell> {
+        let load = match (contraction, traction) {
+            (Some(u), None) => CellLoad::Contraction(u),
+            (None, Some(t)) => CellLoad::Traction(t),
+            _ => return Err(argument("cell takes exactly one of contraction=, traction=")),
+        };
+        // The command line's checks, with its messages.
+        let r_max = r_max.unwrap_or(outer.unwrap_or(100.0));
+        if let Some(r) = outer
+            && r_max > r
+        {
+            return Err(argument(format!(
+                "--r-max must be in [1, --outer = {r}], got {r_max}"
+            )));
+        }
+        if outer.is_none() && r_max * 10.0 > far_start {
+            return Err(argument(format!(
+                "--r-max must be below --far-start/10 = {}, got {r_max}",
+                far_start / 10.0
+            )));
+        }
+        let args = CellArgs {
+            load,
+            outer: outer.map_or(Outer::Infinite, Outer::Fixed),
+            opts: CellOptions {
+                far_start,
+                points,
+                r_max,
+                rtol,
+            },
+        };
+        solve_cell(slf, args)
+    }
+
+    /// The traction–contraction curve of the infinite sheet: the boundary values for every
+    /// contraction `uc/Rc` in `contractions` (a number or an array), from one integration of the
+    /// far-field trajectory (each value equals `cell(contraction=u)`'s). Returns a `CellCurve`.
+    #[pyo3(signature = (contractions, far_start = 1e5, rtol = 1e-13))]
+    fn traction_curve(
+        &self,
+        py: Python<'_>,
+        contractions: &Bound<'_, PyAny>,
+        far_start: f64,
+        rtol: f64,
+    ) -> PyResult<CellCurve> {
+        let b = broadcast(&[("contractions", contractions)])?;
+        let m = self.inner;
+        let opts = CellOptions {
+            far_start,
+            rtol,
+            ..CellOptions::default()
+        };
+        let us = &b.columns[0];
+        let pts: Vec<CurvePoint> = detached(py, || {
+            Ok(m.traction_curve(us, &opts)?
+                .iter()
+                .map(|c| CurvePoint::of(c))
+                .collect())
+        })?;
+        let shape = b.shape.clone().unwrap_or_default();
+        if b.shape.is_none() {
+            // One number: floats, through the 0-d path.
+            return CellCurve::of_many(py, &[], &pts).and_then(|c| scalarize_curve(py, c));
+        }
+        CellCurve::of_many(py, &shape, &pts)
+    }
+
+    /// Every closed-form limit of the law (small strain, far field, lock): a `Limits`.
+    fn limits(&self, py: Python<'_>) -> PyResult<Limits> {
+        let m = self.inner;
+        let l = detached(py, || m.limits())?;
+        Ok(Limits::of(py, &l))
+    }
+
+    /// The small-stretch series of `nu`, `lambda_x`, `rho/rho0` and `E_zz` about `lz = 1` to
+    /// `order` (1..24), by Newton's method on truncated Taylor series.
+    #[pyo3(signature = (order = 6))]
+    fn series(&self, py: Python<'_>, order: usize) -> PyResult<SmallStretchSeries> {
+        let m = self.inner;
+        let s = detached(py, || m.series(order))?;
+        Ok(SmallStretchSeries::of(py, &s))
+    }
+
+    /// The far-field invariant curve of the cell: `n(eta)`, the curvature `h`, `G(0)`.
+    fn far_field(&self, py: Python<'_>) -> PyResult<FarFieldCurve> {
+        let m = self.inner;
+        let f = detached(py, || m.far_field())?;
+        Ok(FarFieldCurve::of(py, &f))
+    }
+
+    /// The near-lock law `ln lx = -C delta^(-1/2) + D` of uniaxial stretch (needs a lock).
+    fn near_lock(&self, py: Python<'_>) -> PyResult<NearLock> {
+        let m = self.inner;
+        let n = detached(py, || m.near_lock())?;
+        Ok(NearLock::of(py, &n))
+    }
+
+    /// The derivation `topic` (one of `fibernet.topics()`) as a Markdown document with LaTeX,
+    /// evaluated at this model's law and kernel and ending with a cross-check against the
+    /// numerics (as `fibernet derive TOPIC`). `LinearLaw` is derived as
+    /// `PaperLaw.material_linear()`.
+    fn derive(&self, py: Python<'_>, topic: &str) -> PyResult<String> {
+        let names: Vec<&str> = fibernet::report::derive::topics()
+            .iter()
+            .map(|t| t.name)
+            .collect();
+        if !names.contains(&topic) {
+            return Err(argument(format!(
+                "TOPIC must be one of {}, got {topic}",
+                names.join(", ")
+            )));
+        }
+        let law = match self.inner.law() {
+            Law::Paper(l) => *l,
+            Law::Linear(_) => PaperLaw::material_linear(),
+        };
+        let kernel = self.inner.kernel();
+        let topic = topic.to_string();
+        detached(py, move || {
+            fibernet::report::derive::derive(&topic, &law, kernel)
+        })
+    }
+
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, pyo3::types::PyType>, Bound<'py, PyTuple>)> {
+        let py = slf.py();
+        let m = slf.get();
+        let args: Vec<Py<PyAny>> = vec![
+            m.law(py)?,
+            pyo3::types::PyString::new(py, m.kernel()).into_any().unbind(),
+        ];
+        Ok((slf.get_type(), PyTuple::new(py, args)?))
+    }
+
+    fn __repr__(&self) -> String {
+        let law = match self.inner.law() {
+            Law::Paper(l) => format!(
+                "PaperLaw(eta={}, eps_star={})",
+                py_float(l.eta()),
+                py_float(l.eps_star())
+            ),
+            Law::Linear(_) => "LinearLaw()".into(),
+        };
+        format!("Model({law}, kernel='{}')", self.kernel())
+    }
+}
+
+/// A `CellCurve` of 0-d arrays as one of floats.
+fn scalarize_curve(py: Python<'_>, c: CellCurve) -> PyResult<CellCurve> {
+    let f = |o: &Py<PyAny>| -> PyResult<Py<PyAny>> {
+        let x: f64 = o.bind(py).call_method0("item")?.extract()?;
+        Ok(if x.is_nan() { py.None() } else { float(py, x) })
+    };
+    Ok(CellCurve {
+        n: f(&c.n)?,
+        lambda_r_c: f(&c.lambda_r_c)?,
+        lambda_phi_c: f(&c.lambda_phi_c)?,
+        k_c: f(&c.k_c)?,
+        s_c: f(&c.s_c)?,
+        rho_c: f(&c.rho_c)?,
+        fb_c: f(&c.fb_c)?,
+        traction: f(&c.traction)?,
+        contraction: f(&c.contraction)?,
+        amplitude: f(&c.amplitude)?,
+    })
+}
+
+fn solve_cell(model: &Bound<'_, PyModel>, args: CellArgs) -> PyResult<PyCell> {
+    let py = model.py();
+    let m = model.get().inner;
+    let cell = detached(py, || m.cell(args.load, args.outer, &args.opts))?;
+    let n = cell.fields.r.len();
+    let fields = Py::new(py, CellFields::of(py, &Some(vec![n]), &cell.fields)?)?;
+    let boundary = Py::new(py, CellPoint::of(py, &cell.boundary))?;
+    Ok(PyCell {
+        cell,
+        model: model.clone().unbind(),
+        args,
+        fields,
+        boundary,
+    })
+}
+
+/// Rebuild a pickled `Cell` by solving it again (the solve is deterministic, so the result is
+/// the same to the last bit).
+#[pyfunction]
+#[pyo3(signature = (model, contraction, traction, outer, points, r_max, far_start, rtol))]
+#[allow(clippy::too_many_arguments)]
+pub fn _rebuild_cell(
+    model: &Bound<'_, PyModel>,
+    contraction: Option<f64>,
+    traction: Option<f64>,
+    outer: Option<f64>,
+    points: usize,
+    r_max: f64,
+    far_start: f64,
+    rtol: f64,
+) -> PyResult<PyCell> {
+    let load = match (contraction, traction) {
+        (Some(u), _) => CellLoad::Contraction(u),
+        (None, Some(t)) => CellLoad::Traction(t),
+        _ => return Err(argument("a pickled Cell needs a contraction or a traction")),
+    };
+    solve_cell(
+        model,
+        CellArgs {
+            load,
+            outer: outer.map_or(Outer::Infinite, Outer::Fixed),
+            opts: CellOptions {
+                far_start,
+                points,
+                r_max,
+                rtol,
+            },
+        },
+    )
+}
+
+/// A solved cell problem (from `Model.cell`): the boundary values, the far-field exponent and
+/// amplitude (infinite sheet), the fields at the requested samples, and `fields_at(radii)` for
+/// any other radii. Keys as `fibernet cell --json`. Pickles by its model and load (unpickling
+/// solves it again).
+#[pyclass(name = "Cell", module = "fibernet", frozen)]
+pub struct PyCell {
+    cell: fibernet::Cell<Law>,
+    model: Py<PyModel>,
+    args: CellArgs,
+    fields: Py<CellFields>,
+    boundary: Py<CellPoint>,
+}
+
+const CELL_KEYS: [&str; 11] = [
+    "n",
+    "lambda_r_c",
+    "lambda_phi_c",
+    "k_c",
+    "s_c",
+    "rho_c",
+    "fb_c",
+    "traction",
+    "contraction",
+    "amplitude",
+    "fields",
+];
+
+#[pymethods]
+impl PyCell {
+    /// Far-field exponent `n` (`None` for a bounded disc).
+    #[getter]
+    fn n(&self) -> Option<f64> {
+        self.cell.n
+    }
+    /// `lambda_r(Rc)`.
+    #[getter]
+    fn lambda_r_c(&self) -> f64 {
+        self.cell.lambda_r_c()
+    }
+    /// `lambda_phi(Rc) = 1 - uc/Rc`.
+    #[getter]
+    fn lambda_phi_c(&self) -> f64 {
+        self.cell.lambda_phi_c()
+    }
+    /// `k(Rc)`.
+    #[getter]
+    fn k_c(&self) -> f64 {
+        self.cell.k_c()
+    }
+    /// `S(Rc)`.
+    #[getter]
+    fn s_c(&self) -> f64 {
+        self.cell.s_c()
+    }
+    /// `rho/rho0 (Rc)`.
+    #[getter]
+    fn rho_c(&self) -> f64 {
+        self.cell.rho_c()
+    }
+    /// `fb(Rc)`.
+    #[getter]
+    fn fb_c(&self) -> f64 {
+        self.cell.fb_c()
+    }
+    /// Boundary traction `Sigma_rr(Rc)`.
+    #[getter]
+    fn traction(&self) -> f64 {
+        self.cell.traction
+    }
+    /// Contraction `uc/Rc`.
+    #[getter]
+    fn contraction(&self) -> f64 {
+        self.cell.contraction
+    }
+    /// Far-field amplitude `A` of `u/Rc ~ -A (R/Rc)^-n` (`None` for a bounded disc).
+    #[getter]
+    fn amplitude(&self) -> Option<f64> {
+        self.cell.amplitude
+    }
+    /// The fields at the requested samples (a `CellFields` of 1-d arrays).
+    #[getter]
+    fn fields(&self, py: Python<'_>) -> Py<CellFields> {
+        self.fields.clone_ref(py)
+    }
+    /// The state at the cell boundary (a `CellPoint`).
+    #[getter]
+    fn boundary(&self, py: Python<'_>) -> Py<CellPoint> {
+        self.boundary.clone_ref(py)
+    }
+    /// The model it was solved with.
+    #[getter]
+    fn model(&self, py: Python<'_>) -> Py<PyModel> {
+        self.model.clone_ref(py)
+    }
+
+    /// The fields at reference radii `R/Rc` (a number or an array, each in `[1, r_max]` of the
+    /// solve: below `far_start/10` for the infinite sheet, up to `outer` for a disc), as a
+    /// `CellFields` of the radii's shape.
+    fn fields_at(&self, py: Python<'_>, radii: &Bound<'_, PyAny>) -> PyResult<CellFields> {
+        let b = broadcast(&[("radii", radii)])?;
+        let col = &b.columns[0];
+        let cell = &self.cell;
+        let f = detached(py, || cell.fields_at(col))?;
+        CellFields::of(py, &b.shape, &f)
+    }
+
+    /// The keys (as `fibernet cell --json`), in order.
+    fn keys(&self) -> Vec<&'static str> {
+        CELL_KEYS.to_vec()
+    }
+
+    /// A plain `dict` as `fibernet cell --json` (the fields as a nested `dict` of arrays).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for k in CELL_KEYS {
+            if k == "fields" {
+                d.set_item(k, self.fields.bind(py).call_method0("to_dict")?)?;
+            } else {
+                d.set_item(k, self.__getitem__(py, k)?)?;
+            }
+        }
+        Ok(d)
+    }
+
+    fn __getitem__(&self, py: Python<'_>, key: &str) -> PyResult<Py<PyAny>> {
+        Ok(match key {
+            "n" => opt(py, self.cell.n),
+            "lambda_r_c" => float(py, self.lambda_r_c()),
+            "lambda_phi_c" => float(py, self.lambda_phi_c()),
+            "k_c" => float(py, self.k_c()),
+            "s_c" => float(py, self.s_c()),
+            "rho_c" => float(py, self.rho_c()),
+            "fb_c" => float(py, self.fb_c()),
+            "traction" => float(py, self.traction()),
+            "contraction" => float(py, self.contraction()),
+            "amplitude" => opt(py, self.cell.amplitude),
+            "fields" => self.fields.clone_ref(py).into_any(),
+            _ => return Err(pyo3::exceptions::PyKeyError::new_err(key.to_string())),
+        })
+    }
+
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let f = py.import("fibernet._core")?.getattr("_rebuild_cell")?;
+        let (u, t) = match self.args.load {
+            CellLoad::Contraction(u) => (Some(u), None),
+            CellLoad::Traction(t) => (None, Some(t)),
+        };
+        let outer = match self.args.outer {
+            Outer::Infinite => None,
+            Outer::Fixed(r) => Some(r),
+        };
+        let o = self.args.opts;
+        let args: Vec<Py<PyAny>> = vec![
+            self.model.clone_ref(py).into_any(),
+            opt(py, u),
+            opt(py, t),
+            opt(py, outer),
+            o.points.into_pyobject(py)?.into_any().unbind(),
+            float(py, o.r_max),
+            float(py, o.far_start),
+            float(py, o.rtol),
+        ];
+        Ok((f, PyTuple::new(py, args)?))
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Cell(contraction={}, traction={}, k_c={}, n={})",
+            py_float(self.contraction()),
+            py_float(self.traction()),
+            py_float(self.k_c()),
+            self.cell.n.map_or("None".into(), py_float)
+        )
+    }
+}
