@@ -1,0 +1,285 @@
+"""Type stubs of the extension module `fibernet._core` (re-exported by `fibernet`)."""
+
+import os
+from typing import Any, Generic, Iterator, Literal, TypeVar, overload
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__version__: str
+
+F64 = NDArray[np.float64]
+T = TypeVar("T", float, F64)
+Kernel = Literal["virial", "unit"]
+
+class FiberError(ValueError):
+    """Bad input or a failed solve; `str(e)` is the command line's one-line message."""
+
+    kind: str
+
+class _Record(Generic[T]):
+    def keys(self) -> list[str]: ...
+    def values(self) -> list[Any]: ...
+    def items(self) -> list[tuple[str, Any]]: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    def __getitem__(self, key: str) -> Any: ...
+    def __contains__(self, key: object) -> bool: ...
+    def __len__(self) -> int: ...
+    def __iter__(self) -> Iterator[str]: ...
+    def __class_getitem__(cls, item: Any) -> Any: ...
+
+class PaperLaw:
+    """T = eta e (e < 0), T = e/(1 - e/eps*)^2 (e >= 0)."""
+
+    def __init__(self, eta: float, eps_star: float = ...) -> None: ...
+    @staticmethod
+    def bilinear(eta: float) -> PaperLaw: ...
+    @staticmethod
+    def material_linear() -> PaperLaw: ...
+    @property
+    def eta(self) -> float: ...
+    @property
+    def eps_star(self) -> float: ...
+    @overload
+    def tension(self, e: float) -> float: ...
+    @overload
+    def tension(self, e: ArrayLike) -> F64: ...
+    @overload
+    def energy(self, e: float) -> float: ...
+    @overload
+    def energy(self, e: ArrayLike) -> F64: ...
+
+class LinearLaw:
+    """T = e on both branches."""
+
+    def __init__(self) -> None: ...
+    @property
+    def eta(self) -> float: ...
+    @property
+    def eps_star(self) -> float: ...
+    @overload
+    def tension(self, e: float) -> float: ...
+    @overload
+    def tension(self, e: ArrayLike) -> F64: ...
+    @overload
+    def energy(self, e: float) -> float: ...
+    @overload
+    def energy(self, e: ArrayLike) -> F64: ...
+
+class UniaxialPoint(_Record[T]):
+    stretch: T
+    reduced: T | None
+    lambda_x: T
+    ln_lambda_x: T
+    k: T
+    ln_k: T
+    nu: T
+    s: T
+    rho: T
+    ln_rho: T
+    fb: T
+    alpha0: T
+    sigma_zz: T
+    ln_sigma_zz: T
+    e_zz: T
+    ln_e_zz: T
+    e_tangent: T
+    ln_e_tangent: T
+    strain: T
+    dln_lambda_x: T
+    def __init__(self, *values: Any) -> None: ...
+
+class Limits(_Record[T]):
+    eta: T
+    eps_star: T | None
+    nu_c: T
+    alpha0_c: T
+    e0_zz: T
+    fb_small: T
+    rho_slope: T
+    n: T
+    alpha0_far: T
+    fb_far: T
+    nu_lock: T | None
+    fb_lock: T | None
+    def __init__(self, *values: Any) -> None: ...
+
+class FarFieldCurve(_Record[T]):
+    n: T
+    h: T
+    g0: T
+    def __init__(self, *values: Any) -> None: ...
+
+class NearLock(_Record[float]):
+    c: float
+    d: float
+    lock: float
+    def __init__(self, *values: Any) -> None: ...
+
+class SmallStretchSeries(_Record[F64]):
+    nu: F64
+    lambda_x: F64
+    rho: F64
+    e_zz: F64
+    def __init__(self, *values: Any) -> None: ...
+
+class CellFields(_Record[T]):
+    r: T
+    u: T
+    lambda_r: T
+    lambda_phi: T
+    k: T
+    s: T
+    rho: T
+    rho_excess: T
+    fb: T
+    alpha0: T
+    sigma_rr: T
+    sigma_pp: T
+    c_rr: T
+    c_pp: T
+    local_exponent: T
+    def __init__(self, *values: Any) -> None: ...
+
+class CellPoint(_Record[float]):
+    r: float
+    ep: float
+    er: float
+    sigma_rr: float
+    sigma_pp: float
+    c_rr: float
+    c_pp: float
+    alpha0: float
+    def __init__(self, *values: Any) -> None: ...
+
+class CellCurve(_Record[T]):
+    n: T | None
+    lambda_r_c: T
+    lambda_phi_c: T
+    k_c: T
+    s_c: T
+    rho_c: T
+    fb_c: T
+    traction: T
+    contraction: T
+    amplitude: T | None
+    def __init__(self, *values: Any) -> None: ...
+
+class Figure(_Record[Any]):
+    path: os.PathLike[str]
+    file: str
+    title: str
+    series: int
+    legend_entries: int
+    def __init__(self, *values: Any) -> None: ...
+
+class Cell:
+    """A solved cell problem; keys as `fibernet cell --json`."""
+
+    @property
+    def n(self) -> float | None: ...
+    @property
+    def lambda_r_c(self) -> float: ...
+    @property
+    def lambda_phi_c(self) -> float: ...
+    @property
+    def k_c(self) -> float: ...
+    @property
+    def s_c(self) -> float: ...
+    @property
+    def rho_c(self) -> float: ...
+    @property
+    def fb_c(self) -> float: ...
+    @property
+    def traction(self) -> float: ...
+    @property
+    def contraction(self) -> float: ...
+    @property
+    def amplitude(self) -> float | None: ...
+    @property
+    def fields(self) -> CellFields[F64]: ...
+    @property
+    def boundary(self) -> CellPoint: ...
+    @property
+    def model(self) -> Model: ...
+    @overload
+    def fields_at(self, radii: float) -> CellFields[float]: ...
+    @overload
+    def fields_at(self, radii: ArrayLike) -> CellFields[F64]: ...
+    def keys(self) -> list[str]: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    def __getitem__(self, key: str) -> Any: ...
+
+class Model:
+    """A fiber law and a stress kernel: the whole model of one network."""
+
+    def __init__(self, law: PaperLaw | LinearLaw, kernel: Kernel = "virial") -> None: ...
+    @property
+    def law(self) -> PaperLaw | LinearLaw: ...
+    @property
+    def kernel(self) -> Kernel: ...
+    @overload
+    def stress(self, l1: float, l2: float) -> tuple[float, float]: ...
+    @overload
+    def stress(self, l1: ArrayLike, l2: ArrayLike) -> tuple[F64, F64]: ...
+    @overload
+    def uniaxial(
+        self, stretch: float | None = None, reduced: float | None = None, strain: float | None = None
+    ) -> UniaxialPoint[float]: ...
+    @overload
+    def uniaxial(
+        self,
+        stretch: ArrayLike | None = None,
+        reduced: ArrayLike | None = None,
+        strain: ArrayLike | None = None,
+    ) -> UniaxialPoint[F64]: ...
+    def sweep(self, n: int = 100, max_strain: float | None = None) -> UniaxialPoint[F64]: ...
+    def cell(
+        self,
+        contraction: float | None = None,
+        traction: float | None = None,
+        outer: float | None = None,
+        points: int = 50,
+        r_max: float | None = None,
+        far_start: float = 1e5,
+        rtol: float = 1e-13,
+    ) -> Cell: ...
+    @overload
+    def traction_curve(
+        self, contractions: float, far_start: float = 1e5, rtol: float = 1e-13
+    ) -> CellCurve[float]: ...
+    @overload
+    def traction_curve(
+        self, contractions: ArrayLike, far_start: float = 1e5, rtol: float = 1e-13
+    ) -> CellCurve[F64]: ...
+    def limits(self) -> Limits[float]: ...
+    def series(self, order: int = 6) -> SmallStretchSeries: ...
+    def far_field(self) -> FarFieldCurve[float]: ...
+    def near_lock(self) -> NearLock: ...
+    def derive(self, topic: str) -> str: ...
+
+@overload
+def limits(eta: float, eps_star: float | None = None) -> Limits[float]: ...
+@overload
+def limits(eta: ArrayLike, eps_star: ArrayLike | None = None) -> Limits[F64]: ...
+@overload
+def far_field(
+    eta: float, eps_star: float | None = None, kernel: Kernel = "virial"
+) -> FarFieldCurve[float]: ...
+@overload
+def far_field(
+    eta: ArrayLike, eps_star: ArrayLike | None = None, kernel: Kernel = "virial"
+) -> FarFieldCurve[F64]: ...
+def topics() -> dict[str, str]: ...
+def figures(out_dir: str | os.PathLike[str]) -> list[Figure]: ...
+def _rebuild_cell(
+    model: Model,
+    contraction: float | None,
+    traction: float | None,
+    outer: float | None,
+    points: int,
+    r_max: float,
+    far_start: float,
+    rtol: float,
+) -> Cell: ...
+def _panic(message: str, detach: bool = False) -> None: ...
