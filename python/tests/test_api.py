@@ -70,7 +70,8 @@ def test_cell_fields_shapes():
     assert f.u.shape == (2, 2) and abs(f.r[1, 1] - 10.0) < 1e-14 * 10
     g = c.fields_at(3.0)
     assert type(g.u) is float
-    assert c.boundary.r == 1.0 and c.fields.k[0] == c.k_c
+    # The first sample (R = Rc, from the dense output) equals the boundary value to rounding.
+    assert c.boundary.r == 1.0 and abs(c.fields.k[0] / c.k_c - 1) < 1e-13
     curve = PAPER.traction_curve([[0.1], [0.2]])
     assert curve.traction.shape == (2, 1)
     one = PAPER.traction_curve(0.2)
