@@ -77,7 +77,7 @@ def test_cell_fields_shapes():
     one = PAPER.traction_curve(0.2)
     assert type(one.traction) is float and one.traction == curve.traction[1, 0]
     disc = PAPER.cell(contraction=0.3, outer=55)
-    assert disc.n is None and disc.amplitude is None and disc.fields.r[-1] == 55.0
+    assert disc.n is None and disc.amplitude is None and abs(disc.fields.r[-1] - 55.0) < 1e-12
 
 
 def test_record_protocol():
