@@ -19,9 +19,14 @@ pub struct Broadcast {
 }
 
 /// Read `obj` (a number, a sequence or an array) as a `float64` array.
-fn read<'py>(name: &str, obj: &Bound<'py, PyAny>) -> PyResult<PyArrayLikeDyn<'py, f64, AllowTypeChange>> {
+fn read<'py>(
+    name: &str,
+    obj: &Bound<'py, PyAny>,
+) -> PyResult<PyArrayLikeDyn<'py, f64, AllowTypeChange>> {
     obj.extract::<PyArrayLikeDyn<'py, f64, AllowTypeChange>>()
-        .map_err(|_| PyTypeError::new_err(format!("{name} must be a number or an array of numbers")))
+        .map_err(|_| {
+            PyTypeError::new_err(format!("{name} must be a number or an array of numbers"))
+        })
 }
 
 /// NumPy's broadcast shape of `shapes`, or the error naming the arguments.

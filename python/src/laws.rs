@@ -19,7 +19,10 @@ fn tensions<L: FiberLaw + Sync>(law: &L, e: &[f64]) -> Result<Vec<f64>, FiberErr
                 });
             }
             if e.is_nan() {
-                return Err(FiberError::NotFinite { name: "e", value: e });
+                return Err(FiberError::NotFinite {
+                    name: "e",
+                    value: e,
+                });
             }
             Ok(law.tension(e))
         })

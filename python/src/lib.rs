@@ -53,7 +53,9 @@ fn limits(
 ) -> PyResult<records::Limits> {
     let inf = pyo3::types::PyFloat::new(py, f64::INFINITY).into_any();
     let (shape, ms) = models(eta, eps_star.unwrap_or(&inf), "virial")?;
-    let ls = detached(py, || ms.iter().map(|m| m.limits()).collect::<Result<Vec<_>, _>>())?;
+    let ls = detached(py, || {
+        ms.iter().map(|m| m.limits()).collect::<Result<Vec<_>, _>>()
+    })?;
     match shape {
         None => Ok(records::Limits::of(py, &ls[0])),
         Some(s) => records::Limits::of_many(py, &s, &ls),
@@ -73,7 +75,9 @@ fn far_field(
     let inf = pyo3::types::PyFloat::new(py, f64::INFINITY).into_any();
     let (shape, ms) = models(eta, eps_star.unwrap_or(&inf), kernel)?;
     let fs = detached(py, || {
-        ms.iter().map(|m| m.far_field()).collect::<Result<Vec<_>, _>>()
+        ms.iter()
+            .map(|m| m.far_field())
+            .collect::<Result<Vec<_>, _>>()
     })?;
     match shape {
         None => Ok(records::FarFieldCurve::of(py, &fs[0])),
@@ -102,9 +106,15 @@ fn figures(py: Python<'_>, out_dir: std::path::PathBuf) -> PyResult<Vec<records:
     let manifests = match r {
         Ok(Ok(m)) => m,
         Ok(Err(FigureError::Model(e))) => return Err(errors::to_py(e)),
-        Ok(Err(FigureError::Io(e))) => return Err(PyOSError::new_err(format!("cannot write a figure: {e}"))),
+        Ok(Err(FigureError::Io(e))) => {
+            return Err(PyOSError::new_err(format!("cannot write a figure: {e}")));
+        }
         Ok(Err(e)) => return Err(PyRuntimeError::new_err(e.to_string())),
-        Err(_) => return Err(PyRuntimeError::new_err("internal error (a Rust panic) while drawing the figures; please report it")),
+        Err(_) => {
+            return Err(PyRuntimeError::new_err(
+                "internal error (a Rust panic) while drawing the figures; please report it",
+            ));
+        }
     };
     manifests
         .into_iter()

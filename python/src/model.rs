@@ -180,7 +180,11 @@ impl PyModel {
         let load = match (contraction, traction) {
             (Some(u), None) => CellLoad::Contraction(u),
             (None, Some(t)) => CellLoad::Traction(t),
-            _ => return Err(argument("cell takes exactly one of contraction=, traction=")),
+            _ => {
+                return Err(argument(
+                    "cell takes exactly one of contraction=, traction=",
+                ));
+            }
         };
         // The command line's checks, with its messages.
         let r_max = r_max.unwrap_or(outer.unwrap_or(100.0));
@@ -306,7 +310,9 @@ impl PyModel {
         let m = slf.get();
         let args: Vec<Py<PyAny>> = vec![
             m.law(py)?,
-            pyo3::types::PyString::new(py, m.kernel()).into_any().unbind(),
+            pyo3::types::PyString::new(py, m.kernel())
+                .into_any()
+                .unbind(),
         ];
         Ok((slf.get_type(), PyTuple::new(py, args)?))
     }
@@ -536,7 +542,10 @@ impl PyCell {
         })
     }
 
-    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let f = py.import("fibernet._core")?.getattr("_rebuild_cell")?;
         let (u, t) = match self.args.load {
             CellLoad::Contraction(u) => (Some(u), None),

@@ -343,7 +343,11 @@ record_class! {
 impl CellFields {
     /// The record of library fields, each column an array of `shape` (its product is the
     /// length), or floats for `None` (one radius given as a number).
-    pub fn of(py: Python<'_>, shape: &Option<Vec<usize>>, f: &fibernet::CellFields) -> PyResult<Self> {
+    pub fn of(
+        py: Python<'_>,
+        shape: &Option<Vec<usize>>,
+        f: &fibernet::CellFields,
+    ) -> PyResult<Self> {
         let a = |v: &Vec<f64>| crate::arrays::out(py, shape, v.clone());
         Ok(Self {
             r: a(&f.r)?,
@@ -397,7 +401,18 @@ record_from! { CellPoint for fibernet::CellPoint {
 pub struct CurvePoint {
     /// `n`, `lambda_r_c`, `lambda_phi_c`, `k_c`, `s_c`, `rho_c`, `fb_c`, `traction`,
     /// `contraction`, `amplitude`.
-    pub values: (Option<f64>, f64, f64, f64, f64, f64, f64, f64, f64, Option<f64>),
+    pub values: (
+        Option<f64>,
+        f64,
+        f64,
+        f64,
+        f64,
+        f64,
+        f64,
+        f64,
+        f64,
+        Option<f64>,
+    ),
 }
 
 impl CurvePoint {

@@ -1,0 +1,43 @@
+"""Benchmark (not a test): a 1,000-point uniaxial sweep from Python against the same sweep in Rust.
+
+Python: `timeit` medians of `Model(PaperLaw(0.05, 0.3)).sweep(1000)` (and of the point-by-point
+vectorised call `uniaxial(reduced=X)` on the same 1,000 stretches, which solves each point from
+scratch). Rust: the criterion bench `uniaxial/sweep 1000` of `benches/kernel.rs` (the same law,
+the same sweep) — run it with
+
+    cargo bench --bench kernel -- "uniaxial/sweep 1000"
+
+and compare the medians; the issue's target is Python within 20 % of Rust.
+
+    python python/benches/sweep.py [--repeat 15]
+"""
+
+import argparse
+import statistics
+import timeit
+
+import numpy as np
+
+import fibernet
+
+
+def median_seconds(stmt, repeat: int) -> float:
+    stmt()  # warm up
+    return statistics.median(timeit.repeat(stmt, number=1, repeat=repeat))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--repeat", type=int, default=15)
+    args = parser.parse_args()
+    model = fibernet.Model(fibernet.PaperLaw(0.05, 0.3))
+    sweep = median_seconds(lambda: model.sweep(1000), args.repeat)
+    i = np.arange(1, 1001)
+    x = np.sin(np.pi * (i - 0.5) / 2000) ** 2
+    points = median_seconds(lambda: model.uniaxial(reduced=x), args.repeat)
+    print(f"python sweep(1000): median {sweep * 1e3:.2f} ms over {args.repeat} runs")
+    print(f"python uniaxial(reduced=X), 1000 independent points: median {points * 1e3:.2f} ms")
+
+
+if __name__ == "__main__":
+    main()
