@@ -10,6 +10,15 @@ the same sweep) — run it with
 and compare the medians; the issue's target is Python within 20 % of Rust.
 
     python python/benches/sweep.py [--repeat 15]
+
+On a shared machine wall-clock medians swing with the load; instruction counts do not. The
+sharp comparison is callgrind on the same façade call from both sides (numpy imported first, as
+any user has it, so that its C API is looked up rather than loaded inside the call):
+
+    valgrind --tool=callgrind --toggle-collect='*__pymethod_sweep__*' python -c \
+        "import numpy, fibernet; fibernet.Model(fibernet.PaperLaw(0.05, 0.3)).sweep(1000)"
+    valgrind --tool=callgrind --toggle-collect='*sweep_with_progress*' \
+        target/release/fibernet uniaxial --eta 0.05 --eps-star 0.3 --sweep 1000 --json
 """
 
 import argparse

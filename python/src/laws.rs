@@ -10,18 +10,18 @@ use pyo3::types::{PyTuple, PyType};
 fn tensions<L: FiberLaw + Sync>(law: &L, e: &[f64]) -> Result<Vec<f64>, FiberError> {
     e.iter()
         .map(|&e| {
-            if let Some(es) = law.lock_strain()
-                && !(e < es)
-            {
-                return Err(FiberError::BeyondLock {
-                    stretch: 1.0 + e,
-                    lock: 1.0 + es,
-                });
-            }
             if e.is_nan() {
                 return Err(FiberError::NotFinite {
                     name: "e",
                     value: e,
+                });
+            }
+            if let Some(es) = law.lock_strain()
+                && e >= es
+            {
+                return Err(FiberError::BeyondLock {
+                    stretch: 1.0 + e,
+                    lock: 1.0 + es,
                 });
             }
             Ok(law.tension(e))

@@ -24,12 +24,11 @@ use pyo3::exceptions::{PyOSError, PyRuntimeError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
+/// The broadcast shape (`None` for numbers) and one model per point.
+type Models = (Option<Vec<usize>>, Vec<Model<Law>>);
+
 /// The models of every `(eta, eps_star)` pair, broadcast.
-fn models(
-    eta: &Bound<'_, PyAny>,
-    eps_star: &Bound<'_, PyAny>,
-    kernel: &str,
-) -> PyResult<(Option<Vec<usize>>, Vec<Model<Law>>)> {
+fn models(eta: &Bound<'_, PyAny>, eps_star: &Bound<'_, PyAny>, kernel: &str) -> PyResult<Models> {
     let kernel = model::parse_kernel(kernel)?;
     let b = broadcast(&[("eta", eta), ("eps_star", eps_star)])?;
     let ms = b.columns[0]

@@ -47,6 +47,7 @@ macro_rules! record_class {
         #[pymethods]
         impl $name {
             #[new]
+            #[allow(clippy::too_many_arguments)]
             #[pyo3(signature = ($($field),+))]
             fn py_new($($field: Py<PyAny>),+) -> Self {
                 Self { $($field),+ }
@@ -399,38 +400,32 @@ record_from! { CellPoint for fibernet::CellPoint {
 
 /// One point of a traction–contraction curve (the values `fibernet cell --curve` prints).
 pub struct CurvePoint {
-    /// `n`, `lambda_r_c`, `lambda_phi_c`, `k_c`, `s_c`, `rho_c`, `fb_c`, `traction`,
-    /// `contraction`, `amplitude`.
-    pub values: (
-        Option<f64>,
-        f64,
-        f64,
-        f64,
-        f64,
-        f64,
-        f64,
-        f64,
-        f64,
-        Option<f64>,
-    ),
+    n: Option<f64>,
+    lambda_r_c: f64,
+    lambda_phi_c: f64,
+    k_c: f64,
+    s_c: f64,
+    rho_c: f64,
+    fb_c: f64,
+    traction: f64,
+    contraction: f64,
+    amplitude: Option<f64>,
 }
 
 impl CurvePoint {
     /// The boundary values of a solution.
     pub fn of(s: &fibernet::CellSolution) -> Self {
         Self {
-            values: (
-                s.n,
-                s.lambda_r_c(),
-                s.lambda_phi_c(),
-                s.k_c(),
-                s.s_c(),
-                s.rho_c(),
-                s.fb_c(),
-                s.traction,
-                s.contraction,
-                s.amplitude,
-            ),
+            n: s.n,
+            lambda_r_c: s.lambda_r_c(),
+            lambda_phi_c: s.lambda_phi_c(),
+            k_c: s.k_c(),
+            s_c: s.s_c(),
+            rho_c: s.rho_c(),
+            fb_c: s.fb_c(),
+            traction: s.traction,
+            contraction: s.contraction,
+            amplitude: s.amplitude,
         }
     }
 }
@@ -463,9 +458,9 @@ record_class! {
 }
 
 record_from! { CellCurve for CurvePoint {
-    n: |c| c.values.0, lambda_r_c: |c| c.values.1, lambda_phi_c: |c| c.values.2,
-    k_c: |c| c.values.3, s_c: |c| c.values.4, rho_c: |c| c.values.5, fb_c: |c| c.values.6,
-    traction: |c| c.values.7, contraction: |c| c.values.8, amplitude: |c| c.values.9,
+    n: |c| c.n, lambda_r_c: |c| c.lambda_r_c, lambda_phi_c: |c| c.lambda_phi_c,
+    k_c: |c| c.k_c, s_c: |c| c.s_c, rho_c: |c| c.rho_c, fb_c: |c| c.fb_c,
+    traction: |c| c.traction, contraction: |c| c.contraction, amplitude: |c| c.amplitude,
 }}
 
 record_class! {
