@@ -208,3 +208,15 @@ def test_docstrings_carry_the_math():
         obj = getattr(fibernet, name)
         if callable(obj):
             assert obj.__doc__, name
+
+
+def test_errors_pickle_for_worker_processes():
+    # A task that fails on a worker sends its exception back pickled.
+    try:
+        fibernet.PaperLaw(2.0)
+    except fibernet.FiberError as e:
+        again = pickle.loads(pickle.dumps(e))
+        assert type(again) is fibernet.FiberError and str(again) == str(e)
+        assert again.kind == "EtaOutOfRange"
+    else:
+        raise AssertionError("PaperLaw(2.0) must raise")
