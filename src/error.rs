@@ -98,6 +98,78 @@ pub enum FiberError {
         /// Why it stopped.
         reason: String,
     },
+    /// A network file is not a `fibernet-network/1` JSON document (unreadable, not JSON, wrong
+    /// `format`, a key missing or of the wrong type).
+    #[error("network file: {reason}")]
+    NetworkFormat {
+        /// What is wrong, in words.
+        reason: String,
+    },
+    /// A fiber names a node that does not exist.
+    #[error("network: fiber {fiber} names node {node}, but there are {nodes} nodes (0-based)")]
+    FiberNodeIndex {
+        /// The fiber (0-based).
+        fiber: usize,
+        /// The node index it names.
+        node: i64,
+        /// The number of nodes.
+        nodes: usize,
+    },
+    /// A node has a non-finite coordinate.
+    #[error("network: node {node} has a non-finite coordinate")]
+    NonFiniteNode {
+        /// The node (0-based).
+        node: usize,
+    },
+    /// A fiber joins a node to itself or two nodes at the same place, or its rest length is not
+    /// finite and positive.
+    #[error(
+        "network: fiber {fiber} has zero length (or a rest length that is not finite and > 0: {length})"
+    )]
+    ZeroLengthFiber {
+        /// The fiber (0-based).
+        fiber: usize,
+        /// Its (rest) length.
+        length: f64,
+    },
+    /// Two fibers join the same pair of nodes.
+    #[error("network: fiber {fiber} duplicates fiber {first} (same two nodes)")]
+    DuplicateFiber {
+        /// The later fiber (0-based).
+        fiber: usize,
+        /// The first fiber with the same nodes.
+        first: usize,
+    },
+    /// A group the problem needs is missing or empty, or names a node that does not exist.
+    #[error("network: group \"{group}\" {what}")]
+    NetworkGroup {
+        /// The group (`bottom`, `top`, `inner`, `outer`).
+        group: String,
+        /// What is wrong with it.
+        what: String,
+    },
+    /// No connected component of the network joins the two grips (or boundaries) of the problem.
+    #[error("network: no connected component joins group \"{from}\" to group \"{to}\"")]
+    NotSpanning {
+        /// One group.
+        from: String,
+        /// The other group.
+        to: String,
+    },
+    /// The discrete network's equilibrium solver failed at a load step.
+    #[error(
+        "network solve failed at load step {step} (stretch {stretch}): {reason}; largest free force / largest tension = {residual:.3e}"
+    )]
+    NetworkSolve {
+        /// The load step (1-based; 0 is the reference state).
+        step: usize,
+        /// The grip stretch being sought.
+        stretch: f64,
+        /// The relative residual when it stopped.
+        residual: f64,
+        /// Why it stopped.
+        reason: String,
+    },
 }
 
 /// `Ok(x)` for a number that is not NaN, [`FiberError::NotANumber`] naming `at` otherwise.

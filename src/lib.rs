@@ -26,6 +26,7 @@
 //! * [`analytic`]: closed forms (small strain, far field, lock, the eta laws);
 //! * [`asymptotic`]: series, near-lock law, far-field curve — the starts of the solvers;
 //! * [`problems`]: uniaxial stretch, the contracting cell;
+//! * [`network`]: discrete fiber networks (generation, files, the sparse equilibrium solver);
 //! * [`model`]: the façade;
 //! * [`report`]: derivations and figures.
 //!
@@ -46,6 +47,8 @@ pub mod analytic;
 pub mod asymptotic;
 
 pub mod problems;
+
+pub mod network;
 
 pub mod model;
 

@@ -12,6 +12,7 @@ const LAYERS: &[&[&str]] = &[
     &["analytic"],
     &["asymptotic"],
     &["problems"],
+    &["network"],
     &["model"],
     &["report"],
 ];

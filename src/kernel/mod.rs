@@ -2,6 +2,7 @@
 //! strain energy, the tangent stiffness, for any [`FiberLaw`](crate::FiberLaw) and either
 //! [`Kernel`] (see [`stress`]).
 
+pub mod discrete;
 pub mod stress;
 
 pub use stress::Kernel;
