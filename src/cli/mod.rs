@@ -1,5 +1,6 @@
 //! Argument parsing (clap) and dispatch. Errors become one line on stderr and exit code 2.
 
+mod network;
 mod output;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
@@ -49,6 +50,9 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Discrete fiber networks: generate, or stretch one beside the affine model.
+    #[command(subcommand)]
+    Network(network::NetworkCommand),
     /// Write every panel of the paper's sections 3 and 4 as SVG files into --out.
     Figures {
         /// Output folder (created if missing).
@@ -392,6 +396,7 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
             Ok(())
         }
         Command::Uniaxial(args) => uniaxial(args, out),
+        Command::Network(cmd) => network::run(cmd, out),
         Command::Cell(args) => cell(args, out),
         Command::Derive { topic, list, law } => {
             let names: Vec<&str> = fibernet::report::derive::topics()
