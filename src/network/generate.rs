@@ -257,7 +257,8 @@ impl Geometry {
 /// `floor(z')` or `floor(z') + 1` (mean `z'`); fibers are added shortest first between nodes
 /// both below their cap; `z'` is calibrated (three passes) so that the mean degree of the nodes
 /// inside the domain is `z`. The coordinates are then scaled so that the mean fiber length is 1,
-/// the network is clipped to the domain (fibers with both ends inside are kept), nodes of degree
+/// the network is clipped to the domain (fibers whose midpoint is inside are kept, with their
+/// end nodes), nodes of degree
 /// below 3 are removed repeatedly, and the largest connected component is kept.
 ///
 /// ```
@@ -354,8 +355,21 @@ fn clip(
 ) -> Result<Network, FiberError> {
     let geo = opts.geometry;
     let n = pts.len();
-    let mut alive: Vec<bool> = pts.iter().map(|&p| geo.contains(p)).collect();
-    let mut keep: Vec<bool> = edges.iter().map(|&[i, j]| alive[i] && alive[j]).collect();
+    // A fiber is kept when its midpoint lies in the domain: that test does not depend on the
+    // fiber's direction, so the kept fibers are isotropic up to the boundary (keeping fibers
+    // with both ends inside would favour fibers parallel to the edge near it). Their end
+    // nodes are kept, some up to half a fiber length outside.
+    let mut keep: Vec<bool> = edges
+        .iter()
+        .map(|&[i, j]| geo.contains([0.5 * (pts[i][0] + pts[j][0]), 0.5 * (pts[i][1] + pts[j][1])]))
+        .collect();
+    let mut alive = vec![false; n];
+    for (e, &[i, j]) in edges.iter().enumerate() {
+        if keep[e] {
+            alive[i] = true;
+            alive[j] = true;
+        }
+    }
     // Remove nodes of degree < 3 until none is left (each removal can lower a neighbour).
     loop {
         let mut deg = vec![0usize; n];
