@@ -6,7 +6,7 @@ Python 3 + mpmath only. Run from the repository root:
 
     python3 tools/ref_network_tiny.py
 
-It writes tests/data/network_tiny_reference.json. Deterministic; about 20 s.
+It writes tests/data/network_tiny_reference.json. Deterministic; about a minute.
 
 The problem (MODEL.md §9): nodes of group "bottom" keep y = Y; the bottom node nearest the
 centre line x = (x_min + x_max)/2 of the reference bounding box also keeps x = X; nodes of group
@@ -14,9 +14,9 @@ centre line x = (x_min + x_max)/2 of the reference bounding box also keeps x = X
 Energy E = sum_f L0 U(e_f), e_f = |x_j - x_i|/L0 - 1, with the paper's law
 U = eta e^2/2 (e < 0), U = eps*^2 (u/(1-u) + ln(1-u)), u = e/eps* (e >= 0).
 
-Method (not the Rust code's): the energy alone is coded; the gradient and the Hessian are its
-numerical derivatives (mpmath.diff with its own step and extra precision for the gradient;
-central differences of that gradient, step 1e-15, for the Hessian), and Newton with
+Method (not the Rust code's): the energy and the nodal forces T n are coded; the forces are
+checked against mpmath.diff of the energy at the solution, the Hessian is central differences of
+the forces (step 1e-15, no analytic second derivative), and Newton with
 backtracking runs from the uniform axial strain to a gradient below 1e-30. The solution is
 confirmed (a) from a second start (the reference positions with only the grip moved, through
 10 load steps), which must reach the same state to 1e-25, and (b) by a positive definite
@@ -86,12 +86,25 @@ def main():
                 tot += l0 * energy_u(e, eta, es)
             return tot
 
+        def tension(e):
+            if e < 0:
+                return eta * e
+            if es == mp.inf:
+                return e
+            return e / (1 - e / es) ** 2
+
         def grad(q, lam):
-            g = []
-            for k in range(len(q)):
-                f = lambda t: E(q[:k] + [t] + q[k + 1:], lam)
-                g.append(mp.diff(f, q[k]))
-            return g
+            # Forces T n on the free coordinates (the derivative of E, written out).
+            x = positions(q, lam)
+            full = {}
+            for (i, j), l0 in zip(fibers, L0):
+                d = (x[j][0] - x[i][0], x[j][1] - x[i][1])
+                l = mp.sqrt(d[0] ** 2 + d[1] ** 2)
+                t = tension(l / l0 - 1)
+                for c in range(2):
+                    full[(j, c)] = full.get((j, c), 0) + t * d[c] / l
+                    full[(i, c)] = full.get((i, c), 0) - t * d[c] / l
+            return [full.get(k, mp.mpf(0)) for k in free]
 
         def hess(q, lam):
             n = len(q)
@@ -120,8 +133,13 @@ def main():
                 a = mp.mpf(1)
                 while True:
                     qt = [q[k] + a * p[k] for k in range(len(q))]
-                    if E(qt, lam) <= e0 + mp.mpf("1e-4") * a * slope or a < mp.mpf("1e-20"):
+                    # Armijo on the energy, or (below its rounding level) a smaller force.
+                    if E(qt, lam) <= e0 + mp.mpf("1e-4") * a * slope:
                         break
+                    if max(abs(v) for v in grad(qt, lam)) < gn / 2:
+                        break
+                    if a < mp.mpf("1e-20"):
+                        raise RuntimeError("line search")
                     a /= 2
                 q = qt
             raise RuntimeError("no convergence")
@@ -136,6 +154,12 @@ def main():
             q2 = newton(q2, 1 + (lz - 1) * s / 10)
         diff = max(abs(a - b) for a, b in zip(q, q2))
         assert diff < mp.mpf("1e-25"), diff
+        # The coded forces are the derivative of the coded energy.
+        gq = grad(q, lz)
+        g0 = grad(q0, lz)
+        for k in range(len(q)):
+            f = lambda t: E(q0[:k] + [t] + q0[k + 1:], lz)
+            assert abs(mp.diff(f, q0[k]) - g0[k]) < mp.mpf("1e-25"), k
         ev = mp.eigsy(hess(q, lz))[0]
         assert min(ev) > 0, ev
         x = positions(q, lz)

@@ -11,7 +11,8 @@ use crate::law::FiberLaw;
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct SolverOptions {
     /// Converged when the largest free nodal force is below this times the largest fiber
-    /// tension (default `1e-10`).
+    /// tension (default `1e-10`), or below the forces' rounding level where that is larger
+    /// (`Evaluation::force_noise`; at strains near 1e-6 and coordinates near 100).
     pub tolerance: f64,
     /// Newton iterations allowed per load step (default 100).
     pub max_iterations: usize,
@@ -128,6 +129,12 @@ pub fn minimize<L: FiberLaw>(
             residual,
         })?;
         residual = relative_residual(sys, &ev.gradient, ev.max_tension);
+        // The tolerance, or the forces' rounding level where that is larger (tiny strains).
+        let tol = if ev.max_tension > 0.0 {
+            opts.tolerance.max(ev.force_noise / ev.max_tension)
+        } else {
+            ev.force_noise
+        };
         let fail = |reason: String| NewtonFailure { reason, residual };
         if sys.free_count() == 0 {
             return Ok(NewtonReport {
@@ -141,7 +148,7 @@ pub fn minimize<L: FiberLaw>(
             .factor(&ev.hessian, 0.0)
             .map_err(|e| fail(e.to_string()))?;
         let md = sys.max_diagonal(&ev.hessian).max(f64::MIN_POSITIVE);
-        if residual <= opts.tolerance {
+        if residual <= tol {
             if plain.is_some() {
                 return Ok(NewtonReport {
                     iterations: it,
@@ -190,7 +197,7 @@ pub fn minimize<L: FiberLaw>(
         let p = factor.solve(&minus_g);
         let gp = dot(&g, &p);
         if !(gp < 0.0) {
-            if residual <= opts.tolerance {
+            if residual <= tol {
                 return Err(fail(
                     "a saddle point: zero force but the Hessian is not positive definite".into(),
                 ));
@@ -199,16 +206,16 @@ pub fn minimize<L: FiberLaw>(
         }
         let mut alpha = step_cap(sys, net, law, x, &p, opts.lock_fraction);
         let e0 = ev.energy;
-        let noise = 1e-12 * e0.abs().max(f64::MIN_POSITIVE);
+        let noise = ev.energy_noise;
         let mut trial = x.to_vec();
         let mut accepted = false;
         for _ in 0..60 {
             trial.copy_from_slice(x);
             sys.step(&mut trial, &p, alpha);
             let et = sys.energy(net, law, &trial);
-            // Armijo; below the energy's rounding level the decrease cannot be seen, and a
-            // Newton step there is taken as it is (its force residual is checked next).
-            if et <= e0 + 1e-4 * alpha * gp || (et.is_finite() && -gp * alpha <= noise) {
+            // Armijo, up to the energy's rounding level (below it a decrease cannot be seen;
+            // the force residual decides convergence).
+            if et <= e0 + 1e-4 * alpha * gp + noise {
                 accepted = true;
                 break;
             }

@@ -74,6 +74,15 @@ pub struct Evaluation {
     pub gradient: Vec<f64>,
     /// Largest `|T|` over the fibers.
     pub max_tension: f64,
+    /// The rounding level of `energy`: `8 eps (|E| + sum_f L0 |T_f| (1 + |e_f|))` (each strain
+    /// `l/L0 - 1` carries a rounding error of about `eps (1 + e)`, which moves `L0 U` by `L0 T`
+    /// times it). Energy differences below it are noise.
+    pub energy_noise: f64,
+    /// The rounding level of the nodal forces: `16 eps max_f (T'_f (|x_i| + |x_j|)/L0 + |T_f|)`
+    /// (a coordinate of size `|x|` is known to `eps |x|`, which moves a fiber force by `T'/L0`
+    /// times it). Forces below it cannot be resolved; at small strain it can exceed
+    /// `1e-10 max |T|`.
+    pub force_noise: f64,
     /// Hessian values in the pattern's order (empty if not asked for).
     pub hessian: Vec<f64>,
 }
@@ -185,6 +194,8 @@ impl System {
         let mut energy = 0.0;
         let mut gradient = vec![0.0; 2 * x.len()];
         let mut max_tension: f64 = 0.0;
+        let mut noise = 0.0;
+        let mut force_noise: f64 = 0.0;
         let mut h = if hessian {
             vec![0.0; self.nonzeros()]
         } else {
@@ -210,6 +221,9 @@ impl System {
             let (t, dt, u) = fiber_response(law, e);
             energy += l0 * u;
             max_tension = max_tension.max(t.abs());
+            noise += l0 * t.abs() * (1.0 + e.abs());
+            let size = x[i][0].abs().max(x[i][1].abs()) + x[j][0].abs().max(x[j][1].abs());
+            force_noise = force_noise.max(dt.abs() * size / l0 + t.abs());
             let n = [d[0] / l, d[1] / l];
             for c in 0..2 {
                 gradient[2 * i + c] -= t * n[c];
@@ -240,6 +254,8 @@ impl System {
             energy,
             gradient,
             max_tension,
+            energy_noise: 8.0 * f64::EPSILON * (energy.abs() + noise),
+            force_noise: 16.0 * f64::EPSILON * force_noise,
             hessian: h,
         })
     }
