@@ -130,10 +130,10 @@ fn malformed_files_get_their_own_error() {
         Err(FiberError::NetworkGroup { ref group, .. }) if group == "top"
     ));
     // A network whose grips are in different components.
-    let split = network_from_json(&format!(
-        r#"{{"format": "fibernet-network/1", "nodes": [[0, 0], [1, 0], [0, 5], [1, 5]],
-        "fibers": [[0, 1], [2, 3]], "groups": {{"bottom": [0, 1], "top": [2, 3]}}}}"#
-    ))
+    let split = network_from_json(
+        r#"{"format": "fibernet-network/1", "nodes": [[0, 0], [1, 0], [0, 5], [1, 5]],
+        "fibers": [[0, 1], [2, 3]], "groups": {"bottom": [0, 1], "top": [2, 3]}}"#,
+    )
     .unwrap();
     assert!(matches!(
         split.check_spans("bottom", "top"),

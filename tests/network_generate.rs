@@ -9,6 +9,9 @@ use fibernet::network::{
     orientation_moments,
 };
 
+/// A region of the plane, as a predicate on positions.
+type Region<'a> = Box<dyn Fn([f64; 2]) -> bool + 'a>;
+
 /// Width of the edge bands in which isotropy is checked (mean fiber lengths).
 const BAND: f64 = 5.0;
 
@@ -35,7 +38,7 @@ fn check(net: &Network, geo: Geometry, z: f64) {
             0.5 * (nodes[i][1] + nodes[j][1]),
         ])
     };
-    let regions: Vec<(&str, Box<dyn Fn([f64; 2]) -> bool>)> = vec![
+    let regions: Vec<(&str, Region)> = vec![
         ("bulk", Box::new(|p| geo.depth(p) > BULK_MARGIN)),
         ("left", Box::new(|p| p[0] < BAND)),
         ("right", Box::new(move |p| p[0] > width - BAND)),
@@ -69,7 +72,7 @@ fn check(net: &Network, geo: Geometry, z: f64) {
             "cell {c}: {n} nodes, expected {expect:.1}"
         );
     }
-    let strips: [(&str, Box<dyn Fn([f64; 2]) -> bool>, f64); 4] = [
+    let strips: [(&str, Region, f64); 4] = [
         ("left", Box::new(|p: [f64; 2]| p[0] < 1.0), height),
         (
             "right",

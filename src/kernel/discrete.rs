@@ -80,7 +80,7 @@ pub fn discrete_stress<L: FiberLaw>(
 ) -> Result<[[f64; 2]; 2], FiberError> {
     let w = total_weight(dirs)?;
     let j = f[0][0] * f[1][1] - f[0][1] * f[1][0];
-    if !(j > 0.0) {
+    if j.is_nan() || j <= 0.0 {
         return Err(FiberError::NonPositiveStretch {
             name: "det F",
             value: j,

@@ -204,13 +204,13 @@ impl Network {
         let mut label = vec![usize::MAX; n];
         let mut count = 0;
         let mut out = vec![0; n];
-        for i in 0..n {
+        for (i, o) in out.iter_mut().enumerate() {
             let r = find(&mut parent, i);
             if label[r] == usize::MAX {
                 label[r] = count;
                 count += 1;
             }
-            out[i] = label[r];
+            *o = label[r];
         }
         (out, count)
     }

@@ -196,7 +196,7 @@ pub fn minimize<L: FiberLaw>(
         let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
         let p = factor.solve(&minus_g);
         let gp = dot(&g, &p);
-        if !(gp < 0.0) {
+        if gp.is_nan() || gp >= 0.0 {
             if residual <= tol {
                 return Err(fail(
                     "a saddle point: zero force but the Hessian is not positive definite".into(),

@@ -267,7 +267,7 @@ impl System {
         for (&[i, j], &l0) in net.fibers().iter().zip(net.rest_lengths()) {
             let l = (x[j][0] - x[i][0]).hypot(x[j][1] - x[i][1]);
             let e = l / l0 - 1.0;
-            if !(e < lock) || !(l > 0.0) {
+            if e.is_nan() || e >= lock || l.is_nan() || l <= 0.0 {
                 return f64::INFINITY;
             }
             energy += l0 * law.energy(e);

@@ -225,7 +225,7 @@ fn setup(net: &Network) -> Result<Setup, FiberError> {
     let mean_y = |g: &[usize]| g.iter().map(|&i| sub.nodes()[i][1]).sum::<f64>() / g.len() as f64;
     let (yb, yt) = (mean_y(&bottom), mean_y(&top));
     let h = yt - yb;
-    if !(h > 0.0) {
+    if h.is_nan() || h <= 0.0 {
         return Err(FiberError::NetworkGroup {
             group: "top".into(),
             what: format!("must lie above group \"bottom\" (mean y {yt} vs {yb})"),
@@ -346,7 +346,7 @@ fn observe<L: FiberLaw>(
     bins: usize,
     energy: f64,
     grip_force: f64,
-) -> Result<(NetworkStep, [[f64; 2]; 2], [f64; 2]), FiberError> {
+) -> Result<(NetworkStep, AffineMap), FiberError> {
     let reference = s.net.nodes();
     let (f, c) = affine_fit(reference, x, &s.region_nodes);
     let (lambda_x, lambda_z) = (f[0][0], f[1][1]);
@@ -428,8 +428,11 @@ fn observe<L: FiberLaw>(
         histogram,
         positions: None,
     };
-    Ok((step, f, c))
+    Ok((step, (f, c)))
 }
+
+/// An affine map `x = F X + c` as `(F, c)`.
+type AffineMap = ([[f64; 2]; 2], [f64; 2]);
 
 /// Is every fiber below its lock (with a margin) at `x`?
 fn admissible<L: FiberLaw>(net: &Network, law: &L, x: &[[f64; 2]]) -> bool {
@@ -567,7 +570,8 @@ pub fn network_uniaxial<L: FiberLaw>(
         });
         let ev = s.system.evaluate(&s.net, law, &x, false)?;
         let grip: f64 = s.top.iter().map(|&i| ev.gradient[2 * i + 1]).sum();
-        let (mut step, f, c) = observe(&s, law, &x, lz_now, opts.bins, ev.energy, grip / s.width)?;
+        let (mut step, (f, c)) =
+            observe(&s, law, &x, lz_now, opts.bins, ev.energy, grip / s.width)?;
         step.iterations = iterations;
         step.residual = rep.residual;
         step.substeps = substeps;
