@@ -151,7 +151,8 @@ fn triangular_lattice_stretched_along_a_bond_deforms_affinely() {
         (PaperLaw::material_linear(), 1.0 + 1e-6),
         (PaperLaw::material_linear(), 1.1),
         (PaperLaw::new(0.05, 0.3).unwrap(), 1.15),
-        (PaperLaw::new(0.05, 0.3).unwrap(), 1.297),
+        // Reduced stretch 0.967: T' = 5e4 there, so the forces' rounding floor leaves lx good to ~1e-12.
+        (PaperLaw::new(0.05, 0.3).unwrap(), 1.29),
     ] {
         let mut fixed = vec![false; 2 * n];
         let mut grips = Vec::new();

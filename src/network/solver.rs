@@ -12,7 +12,7 @@ use crate::law::FiberLaw;
 pub struct SolverOptions {
     /// Converged when the largest free nodal force is below this times the largest fiber
     /// tension (default `1e-10`), or below the forces' rounding level where that is larger
-    /// (`Evaluation::force_noise`; at strains near 1e-6 and coordinates near 100).
+    /// (`Evaluation::force_noise`, per component; at strains near 1e-6, or along fibers near the lock).
     pub tolerance: f64,
     /// Newton iterations allowed per load step (default 100).
     pub max_iterations: usize,
@@ -129,12 +129,12 @@ pub fn minimize<L: FiberLaw>(
             residual,
         })?;
         residual = relative_residual(sys, &ev.gradient, ev.max_tension);
-        // The tolerance, or the forces' rounding level where that is larger (tiny strains).
-        let tol = if ev.max_tension > 0.0 {
-            opts.tolerance.max(ev.force_noise / ev.max_tension)
-        } else {
-            ev.force_noise
-        };
+        // Every free force below the tolerance, or below its own rounding level where that is
+        // larger (tiny strains; components along very stiff fibers).
+        let resolved = (0..ev.gradient.len()).all(|d| {
+            sys.free_index(d).is_none()
+                || ev.gradient[d].abs() <= (opts.tolerance * ev.max_tension).max(ev.force_noise[d])
+        });
         let fail = |reason: String| NewtonFailure { reason, residual };
         if sys.free_count() == 0 {
             return Ok(NewtonReport {
@@ -148,7 +148,7 @@ pub fn minimize<L: FiberLaw>(
             .factor(&ev.hessian, 0.0)
             .map_err(|e| fail(e.to_string()))?;
         let md = sys.max_diagonal(&ev.hessian).max(f64::MIN_POSITIVE);
-        if residual <= tol {
+        if resolved {
             if plain.is_some() {
                 return Ok(NewtonReport {
                     iterations: it,
@@ -197,7 +197,7 @@ pub fn minimize<L: FiberLaw>(
         let p = factor.solve(&minus_g);
         let gp = dot(&g, &p);
         if gp.is_nan() || gp >= 0.0 {
-            if residual <= tol {
+            if resolved {
                 return Err(fail(
                     "a saddle point: zero force but the Hessian is not positive definite".into(),
                 ));

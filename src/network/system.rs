@@ -78,11 +78,12 @@ pub struct Evaluation {
     /// `l/L0 - 1` carries a rounding error of about `eps (1 + e)`, which moves `L0 U` by `L0 T`
     /// times it). Energy differences below it are noise.
     pub energy_noise: f64,
-    /// The rounding level of the nodal forces: `16 eps max_f (T'_f (|x_i| + |x_j|)/L0 + |T_f|)`
-    /// (a coordinate of size `|x|` is known to `eps |x|`, which moves a fiber force by `T'/L0`
-    /// times it). Forces below it cannot be resolved; at small strain it can exceed
-    /// `1e-10 max |T|`.
-    pub force_noise: f64,
+    /// The rounding level of each nodal force component: `16 eps sum_f (T'_f (|x_i| + |x_j|)/L0
+    /// |n_c| + |T_f|)` over the fibers at the node (a coordinate of size `|x|` is known to
+    /// `eps |x|`, which moves a fiber force by `T'/L0` times it, along the fiber). Forces below
+    /// it cannot be resolved; at small strain, or along very stiff fibers near the lock, it can
+    /// exceed `1e-10 max |T|`.
+    pub force_noise: Vec<f64>,
     /// Hessian values in the pattern's order (empty if not asked for).
     pub hessian: Vec<f64>,
 }
@@ -195,7 +196,7 @@ impl System {
         let mut gradient = vec![0.0; 2 * x.len()];
         let mut max_tension: f64 = 0.0;
         let mut noise = 0.0;
-        let mut force_noise: f64 = 0.0;
+        let mut force_noise = vec![0.0; 2 * x.len()];
         let mut h = if hessian {
             vec![0.0; self.nonzeros()]
         } else {
@@ -223,7 +224,12 @@ impl System {
             max_tension = max_tension.max(t.abs());
             noise += l0 * t.abs() * (1.0 + e.abs());
             let size = x[i][0].abs().max(x[i][1].abs()) + x[j][0].abs().max(x[j][1].abs());
-            force_noise = force_noise.max(dt.abs() * size / l0 + t.abs());
+            let n_abs = [(d[0] / l).abs(), (d[1] / l).abs()];
+            for c in 0..2 {
+                let v = 16.0 * f64::EPSILON * (dt.abs() * size / l0 * n_abs[c] + t.abs());
+                force_noise[2 * i + c] += v;
+                force_noise[2 * j + c] += v;
+            }
             let n = [d[0] / l, d[1] / l];
             for c in 0..2 {
                 gradient[2 * i + c] -= t * n[c];
@@ -255,7 +261,7 @@ impl System {
             gradient,
             max_tension,
             energy_noise: 8.0 * f64::EPSILON * (energy.abs() + noise),
-            force_noise: 16.0 * f64::EPSILON * force_noise,
+            force_noise,
             hessian: h,
         })
     }
