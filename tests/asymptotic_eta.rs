@@ -1,5 +1,5 @@
 //! The eta -> 0 and eta -> 1 laws (MODEL.md §7, issue 3 item 3) against the Newton solutions, with
-//! the rate of the next term. Laws derived in docs/derivations/eta-laws--paper.md.
+//! the rate of the next term. Laws derived in docs/derivations/eta-laws.md.
 
 mod common;
 use common::loglog_slope;

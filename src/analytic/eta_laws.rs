@@ -1,11 +1,12 @@
-//! Laws in the buckling ratio `eta` (MODEL.md §7), derived in `docs/derivations/eta-laws--paper.md`.
+//! Laws in the buckling ratio `eta` (MODEL.md §7), derived in `docs/derivations/eta-laws.md`.
 //!
 //! `eta -> 0` (the crossover angle `a` is small; expand eq:A, eq:B, eq:nu0_transcendental and the
 //! far-field condition in `a`):
 //!
 //! ```text
 //! nu_c = a*^-2 - 8/21 + O(a*^2),                a*^5 = 45 pi eta / 32,
-//! n    = b*^2 (1 + (2/7) b*^2 + O(b*^4)),       b*^5 = 15 pi eta / 64.
+//! n    = b*^2 (1 + (2/7) b*^2 + O(b*^4)),       b*^5 = 15 pi eta / 64,
+//! E0_zz = (4 a*/(3 pi)) (1 - (10/21) a*^2 + O(a*^4))   (tools/ref_e0_small_eta.py).
 //! ```
 //!
 //! The leading law for `nu_c` is `(45 pi eta/32)^(-2/5)` (docs/MODEL.md §7). For `n` the expansion
@@ -70,6 +71,19 @@ pub const SMALL_ETA: f64 = 1e-30;
 /// The earlier, incorrect form of `n` as `eta -> 0`, `(3 pi eta/16)^(2/5)` (docs/MODEL.md §7), kept for comparison.
 pub fn n_small_eta_spec_form(eta: f64) -> f64 {
     (3.0 * PI * eta / 16.0).powf(0.4)
+}
+
+/// `eta -> 0` leading law of the small-strain modulus, `E0_zz ~ 4 a*/(3 pi)` (`a*` of [`a_star`]):
+/// the taut wedge of half-width `a ~ a*` carries the load (derivation: `docs/derivations/eta-laws.md`).
+pub fn e0_zz_small_eta_leading(eta: f64) -> f64 {
+    4.0 * a_star(eta) / (3.0 * PI)
+}
+
+/// `eta -> 0` law of `E0_zz` with its first correction, `(4 a*/(3 pi)) (1 - 10 a*^2/21)`; the
+/// coefficient `-10/21` is confirmed at 60 digits by `tools/ref_e0_small_eta.py`.
+pub fn e0_zz_small_eta(eta: f64) -> f64 {
+    let a = a_star(eta);
+    4.0 * a / (3.0 * PI) * (1.0 - 10.0 * a * a / 21.0)
 }
 
 /// `eta -> 1`: `nu_c = 1/3 + (1 - eta)/(sqrt(3) pi) + O((1-eta)^2)`.

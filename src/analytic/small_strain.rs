@@ -15,7 +15,7 @@
 //! `(1-eta)[A - nu B] + (eta pi/16)(1 - 3 nu) = 0`. The small-strain modulus is then
 //! `E0_zz = C_1111 - nu C_1122`
 //! `     = (2/pi)[(1-eta)(C(a0) - nu A(a0)) + (pi eta/16)(3 - nu)]` (derived in
-//! `docs/derivations/e0-zz--paper.md`); at `eta = 1` it is `1/3` (eq:E0lin).
+//! `docs/derivations/e0-zz.md`); at `eta = 1` it is `1/3` (eq:E0lin).
 //!
 //! `A`, `B` lose digits to cancellation in their printed closed forms for small `a`; below
 //! `a = 1/2` they are summed from their Taylor series.

@@ -1,5 +1,5 @@
 //! Uniaxial stretch near the lock `lz -> 1 + eps*` (MODEL.md §4 and §7; derivation in
-//! `docs/derivations/near-lock--paper.md`).
+//! `docs/derivations/near-lock.md`).
 //!
 //! With `delta = 1 + eps* - lz -> 0` the lateral stretch collapses faster than any power. Balance
 //! of the reduced lateral integral `I_22 = 0`:
@@ -40,6 +40,14 @@ pub struct NearLock {
     pub d: f64,
     /// `L = 1 + eps*`.
     pub lock: f64,
+    /// The coefficient `K = (R/L) pi/(4 (L/2)^(3/2))` of the taut integral's `delta^(-1/2)`.
+    pub k: f64,
+    /// The finite part `K0` of the taut integral at `delta = 0` (one regular quadrature).
+    pub k0: f64,
+    /// The buckled wedge's `S0 = (pi/2 - a0)/2 + s0 c0/2` at the lock, `c0 = 1/L`.
+    pub s0: f64,
+    /// The crossover at the lock, `a0 = arccos(1/L)`.
+    pub alpha0: f64,
 }
 
 impl NearLock {
@@ -95,10 +103,11 @@ pub fn near_lock<L: FiberLaw>(law: &L) -> Result<NearLock, FiberError> {
         let a = half * (1.0 + x);
         let (s, c) = a.sin_cos();
         let m = big_l * c;
-        let e = m - 1.0;
-        // gap = eps* - e = L (1 - cos a) = 2 L sin^2(a/2), without the cancellation of 1 - cos.
+        // gap = eps* - e = L (1 - cos a) = 2 L sin^2(a/2), without the cancellation of 1 - cos;
+        // and e = eps* - gap, not L cos a - 1, which loses log10(1/eps*) digits at a small eps*.
         let sh = (0.5 * a).sin();
         let gap = 2.0 * big_l * sh * sh;
+        let e = es - gap;
         let t = e * law.taut_ratio(e, Some(gap));
         k0 += half * w * (t * s * s / m - pole / (a * a));
     }
@@ -109,6 +118,10 @@ pub fn near_lock<L: FiberLaw>(law: &L) -> Result<NearLock, FiberError> {
         c: leading_coefficient(es, r, eta),
         d,
         lock: big_l,
+        k: r / big_l * PI / (4.0 * (0.5 * big_l).powf(1.5)),
+        k0,
+        s0: big_s0,
+        alpha0: a0,
     })
 }
 

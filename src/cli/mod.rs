@@ -394,13 +394,10 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
         Command::Uniaxial(args) => uniaxial(args, out),
         Command::Cell(args) => cell(args, out),
         Command::Derive { topic, list, law } => {
-            let names: Vec<&str> = fibernet::report::derive::topics()
-                .iter()
-                .map(|t| t.name)
-                .collect();
+            let names: Vec<&str> = fibernet::report::derive::topics().map(|t| t.name).collect();
             if list {
                 for t in fibernet::report::derive::topics() {
-                    out.push_str(&format!("{:<14} {}\n", t.name, t.title));
+                    out.push_str(&format!("{:<18} {}\n", t.name, t.title));
                 }
                 return Ok(());
             }

@@ -1,21 +1,25 @@
 //! Documented derivations (`fibernet derive TOPIC`): every closed form and asymptotic law of the
 //! toolkit written out as a careful appendix would, in Markdown with LaTeX, with the numbers
-//! evaluated at a given law and a closing **Cross-check** against the numerical solvers.
+//! evaluated at one law (the command line) or at several (the committed documents, one per topic,
+//! the parameter sets as the columns of its tables), and a closing **Cross-check** in which every
+//! closed form meets an independent numerical value within a stated tolerance.
 //!
-//! Each document has a title, the statement, the assumptions, the steps of the derivation (each an
-//! equation with a sentence), a table of the numbers at the law (all the digits of an `f64`,
-//! printed so that they parse back to the same double), and the cross-check: the closed form or
-//! asymptotic value against the numerics, with the difference and the size it is expected to have.
-//! The text is written by hand (one file per topic); only the numbers are filled in.
+//! Each topic is a template, `templates/<topic>.md`, whose named placeholders (`{nu_c}`) are filled
+//! with values the library computes (the topic's module calls the library function that computes a
+//! number; it does not recompute it), printed at a fixed number of significant digits. A law
+//! outside what a topic covers is refused with a one-line [`FiberError`] that says why.
 //!
 //! Sources: `docs/NUMERICS.md`, `docs/MODEL.md` and the paper's equation labels (`eq:nu0_transcendental`
-//! and so on). [`topics`] lists the topics, [`derive()`] renders one, [`write_all`] writes the set
-//! committed under `docs/derivations/` (see [`paper_sets`]).
+//! and so on). [`topics`] lists the topics, [`derive()`] renders one at one law,
+//! [`derive_checked`] also returns its checks, [`write_all`] writes the documents committed under
+//! `docs/derivations/` (see [`paper_sets`]).
 //!
 //! ```
-//! use fibernet::{Kernel, PaperLaw, report::derive::derive};
-//! let md = derive("small-strain", &PaperLaw::new(0.05, 0.3).unwrap(), Kernel::Virial).unwrap();
+//! use fibernet::{Kernel, PaperLaw, report::derive::{derive, derive_checked}};
+//! let law = PaperLaw::new(0.05, 0.3).unwrap();
+//! let md = derive("small-strain", &law, Kernel::Virial).unwrap();
 //! assert!(md.contains("eq:nu0_transcendental") && md.contains("Cross-check"));
+//! assert!(derive_checked("small-strain", &law, Kernel::Virial).unwrap().passes());
 //! assert!(derive("no-such-topic", &PaperLaw::material_linear(), Kernel::Virial).is_err());
 //! ```
 
@@ -35,7 +39,10 @@ mod small_strain;
 use crate::error::FiberError;
 use crate::kernel::stress::Kernel;
 use crate::law::PaperLaw;
+use doc::{Values, check_table, eps_tex, kernel_name, num, tex_num};
 use std::path::{Path, PathBuf};
+
+pub use doc::Check;
 
 /// One derivation topic: its name (the CLI's `fibernet derive NAME`) and a one-line title.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -46,51 +53,89 @@ pub struct TopicInfo {
     pub title: &'static str,
 }
 
-const TOPICS: [TopicInfo; 11] = [
-    TopicInfo {
-        name: "orientation",
-        title: "Deformed orientation density P(at) and the nematic tensor Q, order S (eq:Palpha, eq:Q2D, eq:S2D)",
-    },
-    TopicInfo {
-        name: "density",
-        title: "Density ratio rho/rho0 and its relation to S (eq:densityratio, eq:Srho, eq:rho_small)",
-    },
-    TopicInfo {
-        name: "crossover",
-        title: "Crossover angle a0 and buckled fraction fb (eq:astar, eq:buckledfrac), tan^2 a0 = E1/(-E2)",
-    },
-    TopicInfo {
-        name: "small-strain",
-        title: "Small-strain Poisson ratio nu_c: A, B, cone-split moduli (eq:A, eq:B, eq:nu0_transcendental)",
-    },
-    TopicInfo {
-        name: "e0-zz",
-        title: "Small-strain modulus E0_zz(eta) in closed form",
-    },
-    TopicInfo {
-        name: "linear-moduli",
-        title: "Material-linear constants (eq:Ctensor, eq:lame, eq:nu0lin, eq:E0lin)",
-    },
-    TopicInfo {
-        name: "lock",
-        title: "Limits at the lock: nu -> 1/eps*, fb -> 1 - (2/pi) arccos(1/(1+eps*)) (eq:nuinf)",
-    },
-    TopicInfo {
-        name: "far-field",
-        title: "Far field of the cell: exponent n, decay laws, invariant-curve curvature h (eq:ff_beta)",
-    },
-    TopicInfo {
-        name: "eta-laws",
-        title: "Laws of nu_c, E0_zz and n as eta -> 0 and eta -> 1",
-    },
-    TopicInfo {
-        name: "near-lock",
-        title: "Near-lock law ln lx = -C delta^(-1/2) + D",
-    },
-    TopicInfo {
-        name: "series",
-        title: "Small-stretch Taylor series of nu, lx, rho, E_zz to order 6",
-    },
+/// What a topic computes at one law: the values of its template's placeholders and its checks.
+pub(crate) struct Eval {
+    pub(crate) values: Values,
+    pub(crate) checks: Vec<Check>,
+}
+
+type Evaluate = fn(&PaperLaw, Kernel) -> Result<Eval, FiberError>;
+
+struct Topic {
+    info: TopicInfo,
+    template: &'static str,
+    evaluate: Evaluate,
+}
+
+macro_rules! topic {
+    ($name:literal, $title:literal, $module:ident) => {
+        Topic {
+            info: TopicInfo {
+                name: $name,
+                title: $title,
+            },
+            template: include_str!(concat!("templates/", $name, ".md")),
+            evaluate: $module::evaluate,
+        }
+    };
+}
+
+const TOPICS: [Topic; 11] = [
+    topic!(
+        "orientation",
+        "Deformed orientation density P(at) and the nematic tensor Q, order S (eq:Palpha, eq:Q2D, eq:S2D)",
+        orientation
+    ),
+    topic!(
+        "density",
+        "Density ratio rho/rho0 and its relation to S (eq:densityratio, eq:Srho, eq:rho_small)",
+        density
+    ),
+    topic!(
+        "crossover",
+        "Crossover angle a0 and buckled fraction fb (eq:astar, eq:buckledfrac), tan^2 a0 = E1/(-E2)",
+        crossover
+    ),
+    topic!(
+        "small-strain",
+        "Small-strain Poisson ratio nu_c: A, B, cone-split moduli (eq:A, eq:B, eq:nu0_transcendental)",
+        small_strain
+    ),
+    topic!(
+        "e0-zz",
+        "Small-strain modulus E0_zz(eta) in closed form",
+        e0_zz
+    ),
+    topic!(
+        "linear-moduli",
+        "Material-linear constants (eq:Ctensor, eq:lame, eq:nu0lin, eq:E0lin)",
+        linear_moduli
+    ),
+    topic!(
+        "lock",
+        "Limits at the lock: nu -> 1/eps*, fb -> 1 - (2/pi) arccos(1/(1+eps*)) (eq:nuinf)",
+        lock
+    ),
+    topic!(
+        "far-field",
+        "Far field of the cell: exponent n, decay laws, invariant-curve curvature h (eq:ff_beta)",
+        far_field
+    ),
+    topic!(
+        "eta-laws",
+        "Laws of nu_c, E0_zz and n as eta -> 0 and eta -> 1",
+        eta_laws
+    ),
+    topic!(
+        "near-lock",
+        "Near-lock law ln lx = -C delta^(-1/2) + D",
+        near_lock
+    ),
+    topic!(
+        "series",
+        "Small-stretch Taylor series of nu, lx, rho, E_zz to order 6",
+        series
+    ),
 ];
 
 /// The message of the error for an unknown topic (it lists the topics).
@@ -100,50 +145,108 @@ const UNKNOWN_TOPIC: &str = "unknown derivation topic; the topics are orientatio
 /// The derivation topics, in the order of the documentation index.
 ///
 /// ```
-/// let names: Vec<&str> = fibernet::report::derive::topics().iter().map(|t| t.name).collect();
-/// assert_eq!(names.len(), 11);
+/// let names: Vec<&str> = fibernet::report::derive::topics().map(|t| t.name).collect();
 /// assert!(names.contains(&"far-field"));
 /// ```
-pub fn topics() -> &'static [TopicInfo] {
-    &TOPICS
+pub fn topics() -> impl Iterator<Item = TopicInfo> {
+    TOPICS.iter().map(|t| t.info)
 }
 
-/// Render the derivation `topic` (one of [`topics`]) as a Markdown document with LaTeX, with the
-/// numbers evaluated at `law` and `kernel` and a closing **Cross-check** section.
-///
-/// Combinations a derivation does not cover (the near-lock law with `eps* = inf` or with the unit
-/// kernel, the lock limits without a lock) give a short document that says so and why; that is
-/// not an error. A numerical solve that fails inside a cross-check is reported in the document.
-///
-/// # Errors
-/// [`FiberError::Unsupported`] for an unknown topic (the message lists the topics); errors of the
-/// closed forms are passed on (they do not occur for a valid [`PaperLaw`]).
-pub fn derive(topic: &str, law: &PaperLaw, kernel: Kernel) -> Result<String, FiberError> {
-    let info = TOPICS
+fn find(topic: &str) -> Result<&'static Topic, FiberError> {
+    TOPICS
         .iter()
-        .find(|t| t.name == topic)
+        .find(|t| t.info.name == topic)
         .ok_or(FiberError::Unsupported {
             what: UNKNOWN_TOPIC,
-        })?;
-    // Opaque to the optimizer, so that debug and release builds print the same digits.
-    let law = &doc::opaque(*law);
-    let kernel = doc::opaque(kernel);
-    let mut d = doc::Doc::new(info, law, kernel);
-    match topic {
-        "orientation" => orientation::render(&mut d, law, kernel)?,
-        "density" => density::render(&mut d, law, kernel)?,
-        "crossover" => crossover::render(&mut d, law, kernel)?,
-        "small-strain" => small_strain::render(&mut d, law, kernel)?,
-        "e0-zz" => e0_zz::render(&mut d, law, kernel)?,
-        "linear-moduli" => linear_moduli::render(&mut d, law, kernel)?,
-        "lock" => lock::render(&mut d, law, kernel)?,
-        "far-field" => far_field::render(&mut d, law, kernel)?,
-        "eta-laws" => eta_laws::render(&mut d, law, kernel)?,
-        "near-lock" => near_lock::render(&mut d, law, kernel)?,
-        "series" => series::render(&mut d, law, kernel)?,
-        _ => unreachable!("every listed topic has a renderer"),
+        })
+}
+
+/// A rendered derivation: its Markdown and the cross-checks it prints (of every law evaluated).
+#[derive(Debug, Clone)]
+pub struct Derivation {
+    /// The Markdown document.
+    pub text: String,
+    /// The cross-checks, in the order printed.
+    pub checks: Vec<Check>,
+}
+
+impl Derivation {
+    /// Whether every cross-check passes.
+    pub fn passes(&self) -> bool {
+        self.checks.iter().all(Check::passes)
     }
-    Ok(d.finish())
+}
+
+/// Render the derivation `topic` (one of [`topics`]) at `law` and `kernel` as a Markdown
+/// document with LaTeX, ending with its **Cross-check** table.
+///
+/// # Errors
+/// [`FiberError::Unsupported`] for an unknown topic (the message lists the topics) or a law the
+/// topic does not cover (the message says why: the lock limits need a finite `eps*`, ...); an
+/// error of a solver the cross-check needs is passed on.
+pub fn derive(topic: &str, law: &PaperLaw, kernel: Kernel) -> Result<String, FiberError> {
+    derive_checked(topic, law, kernel).map(|d| d.text)
+}
+
+/// [`derive()`], with the cross-checks as values (so that a caller can assert that they pass).
+///
+/// # Errors
+/// As [`derive()`].
+pub fn derive_checked(
+    topic: &str,
+    law: &PaperLaw,
+    kernel: Kernel,
+) -> Result<Derivation, FiberError> {
+    let t = find(topic)?;
+    let law = doc::opaque(*law);
+    let kernel = doc::opaque(kernel);
+    let eval = (t.evaluate)(&law, kernel)?;
+    let head = format!(
+        "> Evaluated at $\\eta = {}$, $\\varepsilon^\\ast = {}$, kernel: {}. Generated by \
+         `fibernet derive {}` (`fibernet::report::derive::derive`).",
+        tex_num(law.eta()),
+        eps_tex(&law),
+        kernel_name(kernel),
+        t.info.name
+    );
+    let column = format!(
+        "$\\eta = {}$, $\\varepsilon^\\ast = {}$",
+        tex_num(law.eta()),
+        eps_tex(&law)
+    );
+    render(t, &head, &[("", column, eval)])
+}
+
+/// Render `t` from the evaluations of one or more laws (`(set name, column head, evaluation)`).
+fn render(t: &Topic, head: &str, evals: &[(&str, String, Eval)]) -> Result<Derivation, FiberError> {
+    let mut laws = Vec::new();
+    let mut checks = Vec::new();
+    for (_, column, e) in evals {
+        let mut v = e.values.clone();
+        v.text("set", column.clone()).text("sep", "---");
+        laws.push(v);
+        checks.extend(e.checks.iter().cloned());
+    }
+    let sets: Vec<(&str, &[Check])> = evals
+        .iter()
+        .map(|(name, _, e)| (*name, e.checks.as_slice()))
+        .collect();
+    let table = check_table(&sets);
+    for v in &mut laws {
+        v.text("checks", table.clone());
+    }
+    let body = doc::fill(t.template, &laws)?;
+    let mut text = format!(
+        "# `{}`: {}\n\n{head}\n> Numbers are printed at {} significant digits; a \
+         difference is *numerics minus closed form*, relative where the tolerance is, and shown as \
+         a bound where it is at the level of rounding.\n\n",
+        t.info.name,
+        t.info.title,
+        doc::DIGITS
+    );
+    text.push_str(body.trim_end());
+    text.push('\n');
+    Ok(Derivation { text, checks })
 }
 
 /// The parameter sets of the committed documents: `paper` (`eta = 0.05, eps* = 0.3`, the paper's
@@ -160,15 +263,69 @@ pub fn paper_sets() -> Vec<(&'static str, PaperLaw)> {
     ]
 }
 
-/// The file name of one document, `<topic>--<set>.md`.
-pub fn file_name(topic: &str, set: &str) -> String {
-    format!("{topic}--{set}.md")
+/// The file name of the committed document of one topic, `<topic>.md`.
+pub fn file_name(topic: &str) -> String {
+    format!("{topic}.md")
 }
 
-/// Write every topic for every named law of `sets` (virial kernel) into `dir` as
-/// `<topic>--<set>.md`, and an index `README.md`; returns the paths written (the index last).
-/// `docs/derivations/` holds the output for [`paper_sets`]; `tests/derivations.rs` checks that it
-/// is what the code produces.
+/// Render `topic` at every law of `sets` (virial kernel) as one document whose tables have a
+/// column per set; a set the topic refuses is named with its reason instead.
+///
+/// # Errors
+/// An unknown topic, a template defect, or a topic that refuses every set.
+pub fn derive_sets(topic: &str, sets: &[(&str, PaperLaw)]) -> Result<Derivation, FiberError> {
+    let t = find(topic)?;
+    let mut evals = Vec::new();
+    let mut refused = Vec::new();
+    let mut last_err = None;
+    for (name, law) in sets {
+        let law = doc::opaque(*law);
+        match (t.evaluate)(&law, doc::opaque(Kernel::Virial)) {
+            Ok(e) => evals.push((*name, format!("`{name}`"), e)),
+            Err(e) => {
+                refused.push(format!("`{name}` ({e})"));
+                last_err = Some(e);
+            }
+        }
+    }
+    if evals.is_empty() {
+        return Err(last_err.unwrap_or(FiberError::Unsupported {
+            what: "no parameter sets",
+        }));
+    }
+    let mut head = format!(
+        "> Evaluated at the parameter sets {} (kernel: {}); see [the index](README.md). Generated \
+         by `fibernet::report::derive::write_all`; `fibernet derive {}` gives the same document at \
+         any one law.",
+        evals
+            .iter()
+            .map(|(n, _, _)| {
+                let law = sets
+                    .iter()
+                    .find(|(m, _)| m == n)
+                    .map(|(_, l)| *l)
+                    .expect("a set");
+                format!(
+                    "`{n}` ($\\eta = {}$, $\\varepsilon^\\ast = {}$)",
+                    tex_num(law.eta()),
+                    eps_tex(&law)
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", "),
+        kernel_name(Kernel::Virial),
+        t.info.name
+    );
+    if !refused.is_empty() {
+        head.push_str(&format!("\n> Not evaluated: {}.", refused.join("; ")));
+    }
+    render(t, &head, &evals)
+}
+
+/// Write every topic at the laws of `sets` into `dir` as `<topic>.md` (one document per topic,
+/// the sets as table columns), and an index `README.md`; returns the paths written (the index
+/// last). `docs/derivations/` holds the output for [`paper_sets`]; `tests/derivations.rs` checks
+/// that it is what the code produces.
 ///
 /// # Errors
 /// I/O errors of creating `dir` or writing a file; a derivation error is returned as
@@ -176,13 +333,11 @@ pub fn file_name(topic: &str, set: &str) -> String {
 pub fn write_all(dir: &Path, sets: &[(&str, PaperLaw)]) -> std::io::Result<Vec<PathBuf>> {
     std::fs::create_dir_all(dir)?;
     let mut written = Vec::new();
-    for (set, law) in sets {
-        for t in topics() {
-            let text = derive(t.name, law, Kernel::Virial).map_err(std::io::Error::other)?;
-            let path = dir.join(file_name(t.name, set));
-            std::fs::write(&path, text)?;
-            written.push(path);
-        }
+    for t in topics() {
+        let d = derive_sets(t.name, sets).map_err(std::io::Error::other)?;
+        let path = dir.join(file_name(t.name));
+        std::fs::write(&path, d.text)?;
+        written.push(path);
     }
     let path = dir.join("README.md");
     std::fs::write(&path, index(sets))?;
@@ -195,11 +350,13 @@ fn index(sets: &[(&str, PaperLaw)]) -> String {
     let mut s = String::new();
     s.push_str("# Derivations\n\n");
     s.push_str(
-        "Every closed form and asymptotic law of `fibernet`, derived step by step, evaluated at a \
-         parameter set, and cross-checked against the numerical solvers. The documents are \
-         generated by `fibernet::report::derive::write_all` (the same text as `fibernet derive TOPIC`) \
-         with the virial kernel; do not edit them by hand. `tests/derivations.rs` fails when they \
-         differ from what the code produces; regenerate them with\n\n",
+        "Every closed form and asymptotic law of `fibernet`, derived step by step, evaluated at \
+         the parameter sets below (one column per set in each document's tables), and \
+         cross-checked against the numerical solvers within stated tolerances. The documents are \
+         generated by `fibernet::report::derive::write_all` from the templates in \
+         `src/report/derive/templates/` (the same text as `fibernet derive TOPIC` at one law); do \
+         not edit them by hand. `tests/derivations.rs` fails when they differ from what the code \
+         produces; regenerate them with\n\n",
     );
     s.push_str("```\nFIBERNET_REGENERATE=1 cargo test --release --test derivations\n```\n\n");
     s.push_str(
@@ -218,26 +375,18 @@ fn index(sets: &[(&str, PaperLaw)]) -> String {
         };
         s.push_str(&format!(
             "| `{set}` | `{}` | `{}` | {what} |\n",
-            doc::num(law.eta()),
-            doc::num(law.eps_star())
+            num(law.eta()),
+            num(law.eps_star())
         ));
     }
-    s.push_str("\n## Topics\n\n| topic | title |");
-    for (set, _) in sets {
-        s.push_str(&format!(" `{set}` |"));
-    }
-    s.push_str("\n|---|---|");
-    for _ in sets {
-        s.push_str("---|");
-    }
-    s.push('\n');
+    s.push_str("\n## Topics\n\n| topic | title |\n|---|---|\n");
     for t in topics() {
-        s.push_str(&format!("| `{}` | {} |", t.name, t.title));
-        for (set, _) in sets {
-            let f = file_name(t.name, set);
-            s.push_str(&format!(" [{set}]({f}) |"));
-        }
-        s.push('\n');
+        s.push_str(&format!(
+            "| [`{}`]({}) | {} |\n",
+            t.name,
+            file_name(t.name),
+            t.title
+        ));
     }
     s
 }
