@@ -64,6 +64,7 @@ fn every_topic_passes_its_checks_or_refuses_over_the_grid() {
     let mut failures = Vec::new();
     let mut passed = 0;
     let mut refused = 0;
+    let mut reasons: std::collections::BTreeMap<String, usize> = Default::default();
     for law in grid() {
         for kernel in [Kernel::Virial, Kernel::Unit] {
             for t in topics() {
@@ -88,6 +89,7 @@ fn every_topic_passes_its_checks_or_refuses_over_the_grid() {
                     }
                     Err(e) => {
                         assert_one_line(&e, &what);
+                        *reasons.entry(format!("{}: {e}", t.name)).or_default() += 1;
                         refused += 1;
                     }
                 }

@@ -170,11 +170,19 @@ impl Check {
             sig(self.tolerance, 1)
         };
         let lead = set.map(|s| format!("`{s}` | ")).unwrap_or_default();
+        // A value far below an absolute tolerance is rounding noise: print its bound.
+        let shown = |x: f64| {
+            if !self.relative && x != 0.0 && x.abs() < 0.01 * self.tolerance {
+                format!("< `{}`", sig(0.01 * self.tolerance, 1))
+            } else {
+                format!("`{}`", num(x))
+            }
+        };
         format!(
-            "| {lead}{} | `{}` | `{}` | {} | {}{} | {} | {} |",
+            "| {lead}{} | {} | {} | {} | {}{} | {} | {} |",
             self.quantity,
-            num(self.closed),
-            num(self.numeric),
+            shown(self.closed),
+            shown(self.numeric),
             self.difference(),
             tol,
             if self.relative { " (rel.)" } else { "" },
@@ -208,6 +216,27 @@ pub(crate) fn check_table(sets: &[(&str, &[Check])]) -> String {
     s
 }
 
+/// A residual that vanishes up to rounding (an identity evaluated), in a code span: its digits
+/// would depend on the machine, so below `1e-12 scale` it prints as the bound `< 1e-k` relative
+/// to `scale`.
+pub(crate) fn resid(x: f64, scale: f64) -> String {
+    let rel = x.abs() / scale.abs();
+    if rel.is_finite() && rel < 1e-12 {
+        let k = if rel < 1e-14 {
+            14
+        } else {
+            (-rel.log10()).floor() as i32
+        };
+        let what = if scale.abs() == 1.0 {
+            String::new()
+        } else {
+            format!(" × `{}`", num(scale.abs()))
+        };
+        return format!("< 1e-{k}{what}");
+    }
+    format!("`{}`", num(x))
+}
+
 /// The named values one topic hands to its template at one law, in order of insertion.
 #[derive(Debug, Default, Clone)]
 pub(crate) struct Values {
@@ -218,6 +247,12 @@ impl Values {
     /// A number, printed by [`num`] in a code span.
     pub(crate) fn num(&mut self, name: &'static str, x: f64) -> &mut Self {
         self.text(name, format!("`{}`", num(x)))
+    }
+
+    /// A residual that vanishes up to rounding (an identity evaluated): its digits would depend on
+    /// the machine, so below `1e-12 scale` it prints as the bound `< 1e-k` relative to `scale`.
+    pub(crate) fn resid(&mut self, name: &'static str, x: f64, scale: f64) -> &mut Self {
+        self.text(name, resid(x, scale))
     }
 
     /// A number for LaTeX math (no code span), printed by [`tex_num`].

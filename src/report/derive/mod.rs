@@ -27,6 +27,7 @@ mod crossover;
 mod density;
 mod doc;
 mod e0_zz;
+mod energy;
 mod eta_laws;
 mod far_field;
 mod linear_moduli;
@@ -80,7 +81,7 @@ macro_rules! topic {
     };
 }
 
-const TOPICS: [Topic; 11] = [
+const TOPICS: [Topic; 12] = [
     topic!(
         "orientation",
         "Deformed orientation density P(at) and the nematic tensor Q, order S (eq:Palpha, eq:Q2D, eq:S2D)",
@@ -112,6 +113,11 @@ const TOPICS: [Topic; 11] = [
         linear_moduli
     ),
     topic!(
+        "energy",
+        "The virial stress as the derivative of the energy, Sigma_11 = (dW/dl1)/l2 (eq:Sxx)",
+        energy
+    ),
+    topic!(
         "lock",
         "Limits at the lock: nu -> 1/eps*, fb -> 1 - (2/pi) arccos(1/(1+eps*)) (eq:nuinf)",
         lock
@@ -140,7 +146,7 @@ const TOPICS: [Topic; 11] = [
 
 /// The message of the error for an unknown topic (it lists the topics).
 const UNKNOWN_TOPIC: &str = "unknown derivation topic; the topics are orientation, density, \
-     crossover, small-strain, e0-zz, linear-moduli, lock, far-field, eta-laws, near-lock, series";
+     crossover, small-strain, e0-zz, linear-moduli, energy, lock, far-field, eta-laws, near-lock, series";
 
 /// The derivation topics, in the order of the documentation index.
 ///

@@ -52,7 +52,7 @@ pub(crate) fn evaluate(law: &PaperLaw, kernel: Kernel) -> Result<Eval, FiberErro
         .num("big_s0", nl.s0)
         .num("k_zero", nl.k0)
         .num("c_coef", nl.c)
-        .num("c_minus", big_l * nl.k / eta - nl.c)
+        .resid("c_minus", big_l * nl.k / eta - nl.c, nl.c)
         .num("d_const", nl.d)
         .text(
             "deltas",

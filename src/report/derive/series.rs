@@ -34,7 +34,9 @@ pub(crate) fn evaluate(law: &PaperLaw, kernel: Kernel) -> Result<Eval, FiberErro
     let mut v = Values::default();
     for (q, coeffs) in [&s.nu, &s.lambda_x, &s.rho, &s.e_zz].iter().enumerate() {
         for j in 0..=ORDER {
-            v.num(NAMES[q][j], coeffs[j]);
+            // The natural size of the j-th coefficient is (1 + nu_c)^j; a coefficient that
+            // vanishes (nu_1 of the linear law) prints as its rounding bound.
+            v.resid(NAMES[q][j], coeffs[j], (1.0 + nu0.abs()).powi(j as i32 + 1));
         }
     }
     let cap = (0.1 * law.eps_star()).min(0.1 / (1.0 + nuc));
@@ -42,11 +44,15 @@ pub(crate) fn evaluate(law: &PaperLaw, kernel: Kernel) -> Result<Eval, FiberErro
         .iter()
         .map(|&e: &f64| e.min(cap))
         .collect();
-    v.num("id_nu", nu0 - nuc)
-        .num("id_e", s.e_zz[0] - e0_zz(eta)?)
-        .num("id_rho1", s.rho[1] - (nu0 - 1.0))
-        .num("id_rho2", s.rho[2] - (s.nu[1] + nu0 * nu0 - nu0 + 1.0))
-        .num("id_lx", s.lambda_x[1] + nu0)
+    v.resid("id_nu", nu0 - nuc, nuc)
+        .resid("id_e", s.e_zz[0] - e0_zz(eta)?, s.e_zz[0])
+        .resid("id_rho1", s.rho[1] - (nu0 - 1.0), 1.0 + nu0)
+        .resid(
+            "id_rho2",
+            s.rho[2] - (s.nu[1] + nu0 * nu0 - nu0 + 1.0),
+            1.0 + s.nu[1].abs() + nu0 * nu0,
+        )
+        .resid("id_lx", s.lambda_x[1] + nu0, nu0)
         .text(
             "strains",
             strains

@@ -2,7 +2,7 @@
 //! form `eta = (4 - pi)/(4 + pi)` where `nu_c = 1`.
 
 use super::Eval;
-use super::doc::{Check, Values, num, opaque, quad, small_strain_probe, tex_num};
+use super::doc::{Check, Values, opaque, quad, resid, small_strain_probe, tex_num};
 use crate::analytic::small_strain::{
     alpha0_c, cone_moduli, eta_for_nu_c, fb_small, moment_a, moment_b, moment_c, nu_c,
     nu_c_residual, rho_slope,
@@ -43,11 +43,18 @@ pub(crate) fn evaluate(law: &PaperLaw, kernel: Kernel) -> Result<Eval, FiberErro
         .num("c11", c11)
         .num("c12", c12)
         .num("c22", c22)
-        .num("resid", nu_c_residual(eta, a0))
-        .num("nu_minus", nu - c12 / c22)
+        .resid("resid", nu_c_residual(eta, a0), c11)
+        .resid("nu_minus", nu - c12 / c22, nu)
         .num("fb_val", fb_small(eta)?)
         .num("slope", rho_slope(eta)?)
-        .text("nu12", format!("`{}`, `{}`", num(terms.0), num(terms.1)))
+        .text(
+            "nu12",
+            format!(
+                "{}, {}",
+                resid(terms.0, (1.0 + nu).powi(2)),
+                resid(terms.1, (1.0 + nu).powi(3))
+            ),
+        )
         .tex("eta_one", eta_one)
         .tex("nu_one", nu_c(opaque(eta_one))? - 1.0);
 
