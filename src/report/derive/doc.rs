@@ -294,7 +294,8 @@ fn is_name(name: &str) -> bool {
 /// Fill the named placeholders `{name}` of `template` from the values of one or more laws.
 ///
 /// On a table line (one that starts with `|`) a placeholder stands for one cell per law: the
-/// cells are joined by ` | `. Elsewhere it must have the same value at every law. A `{word}` whose
+/// cells are joined by ` | `. Elsewhere, and for a name that starts with `const_` (a value that
+/// does not depend on the law), it must have the same value at every law and is written once. A `{word}` whose
 /// name no law defines is left as it is (it is LaTeX, such as `E^0_{zz}`), unless it contains an
 /// underscore, which LaTeX groups in these templates never do: that is a missing value.
 ///
@@ -337,7 +338,7 @@ pub(crate) fn fill(template: &str, laws: &[Values]) -> Result<String, FiberError
                 .into_iter()
                 .map(|c| c.ok_or_else(|| bad(format!("{{{name}}} is missing at one law"))))
                 .collect::<Result<_, _>>()?;
-            if table {
+            if table && !name.starts_with("const_") {
                 out.push_str(&cells.join(" | "));
             } else if cells.windows(2).all(|w| w[0] == w[1]) {
                 out.push_str(cells[0]);

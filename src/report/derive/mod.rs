@@ -30,6 +30,7 @@ mod e0_zz;
 mod energy;
 mod eta_laws;
 mod far_field;
+mod kernels;
 mod linear_moduli;
 mod lock;
 mod near_lock;
@@ -81,7 +82,7 @@ macro_rules! topic {
     };
 }
 
-const TOPICS: [Topic; 12] = [
+const TOPICS: [Topic; 13] = [
     topic!(
         "orientation",
         "Deformed orientation density P(at) and the nematic tensor Q, order S (eq:Palpha, eq:Q2D, eq:S2D)",
@@ -118,6 +119,11 @@ const TOPICS: [Topic; 12] = [
         energy
     ),
     topic!(
+        "kernels",
+        "The virial and unit stress kernels, and why the paper's quoted cell values need the unit one",
+        kernels
+    ),
+    topic!(
         "lock",
         "Limits at the lock: nu -> 1/eps*, fb -> 1 - (2/pi) arccos(1/(1+eps*)) (eq:nuinf)",
         lock
@@ -146,7 +152,7 @@ const TOPICS: [Topic; 12] = [
 
 /// The message of the error for an unknown topic (it lists the topics).
 const UNKNOWN_TOPIC: &str = "unknown derivation topic; the topics are orientation, density, \
-     crossover, small-strain, e0-zz, linear-moduli, energy, lock, far-field, eta-laws, near-lock, series";
+     crossover, small-strain, e0-zz, linear-moduli, energy, kernels, lock, far-field, eta-laws, near-lock, series";
 
 /// The derivation topics, in the order of the documentation index.
 ///
