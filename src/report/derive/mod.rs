@@ -23,6 +23,7 @@
 //! assert!(derive("no-such-topic", &PaperLaw::material_linear(), Kernel::Virial).is_err());
 //! ```
 
+mod cell_ode;
 mod crossover;
 mod density;
 mod doc;
@@ -82,7 +83,7 @@ macro_rules! topic {
     };
 }
 
-const TOPICS: [Topic; 13] = [
+const TOPICS: [Topic; 14] = [
     topic!(
         "orientation",
         "Deformed orientation density P(at) and the nematic tensor Q, order S (eq:Palpha, eq:Q2D, eq:S2D)",
@@ -134,6 +135,11 @@ const TOPICS: [Topic; 13] = [
         far_field
     ),
     topic!(
+        "cell-ode",
+        "The cell ODE (eq:cell_ode), the tangent moduli and the far-field plateau of C_rr - C_pp",
+        cell_ode
+    ),
+    topic!(
         "eta-laws",
         "Laws of nu_c, E0_zz and n as eta -> 0 and eta -> 1",
         eta_laws
@@ -152,7 +158,7 @@ const TOPICS: [Topic; 13] = [
 
 /// The message of the error for an unknown topic (it lists the topics).
 const UNKNOWN_TOPIC: &str = "unknown derivation topic; the topics are orientation, density, \
-     crossover, small-strain, e0-zz, linear-moduli, energy, kernels, lock, far-field, eta-laws, near-lock, series";
+     crossover, small-strain, e0-zz, linear-moduli, energy, kernels, lock, far-field, cell-ode, eta-laws, near-lock, series";
 
 /// The derivation topics, in the order of the documentation index.
 ///
