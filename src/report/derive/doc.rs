@@ -480,7 +480,7 @@ mod tests {
     #[test]
     fn tan_quadrature_resolves_thin_layers() {
         // int_0^{pi/2} w/(w^2 c^2 + s^2) da = pi/2 for every w (a layer of width w at a = 0).
-        for w in [1.0, 1e-3, 1e-9, 1e-100] {
+        for w in [1.0_f64, 1e-3, 1e-9, 1e-100] {
             let v = quad_tan(|s, c| w / (w * w * c * c + s * s), &[w.ln()]);
             assert!((v - std::f64::consts::FRAC_PI_2).abs() < 1e-14, "{w}: {v}");
         }
