@@ -56,6 +56,12 @@ pub(crate) fn evaluate(law: &PaperLaw, kernel: Kernel) -> Result<Eval, FiberErro
                coefficients leave the double range for (see `fibernet series`)",
     })?;
     let (r2, r3) = (series.rho[2].abs(), series.rho[3].abs());
+    if !(r2.is_finite() && r3.is_finite()) {
+        return Err(FiberError::Unsupported {
+            what: "the density cross-check needs the small-stretch series, whose coefficients \
+                   leave the double range for this law (see `fibernet series`)",
+        });
+    }
     let round = 1e-12 * (1.0 + slope.abs());
     let trunc = 2.0 * (r2 * e + r3 * e * e) + round;
     let checks = vec![

@@ -30,6 +30,12 @@ pub(crate) fn evaluate(law: &PaperLaw, kernel: Kernel) -> Result<Eval, FiberErro
                coefficients leave the double range for (see `fibernet series`)",
     })?;
     let (m1, m2) = (series.e_zz[1].abs(), series.e_zz[2].abs());
+    if !(m1.is_finite() && m2.is_finite()) {
+        return Err(FiberError::Unsupported {
+            what: "the e0-zz cross-check needs the small-stretch series, whose coefficients \
+                   leave the double range for this law (see `fibernet series`)",
+        });
+    }
     let mut v = Values::default();
     v.num("alpha0", a0)
         .num("nu_c", nu)

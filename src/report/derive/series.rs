@@ -29,6 +29,19 @@ pub(crate) fn evaluate(law: &PaperLaw, kernel: Kernel) -> Result<Eval, FiberErro
     let eta = law.eta();
     let s = small_stretch_series(law, kernel, ORDER)?;
     let s8 = small_stretch_series(law, kernel, 8)?;
+    let finite = |x: &crate::asymptotic::series::SmallStretchSeries| {
+        x.nu.iter()
+            .chain(&x.lambda_x)
+            .chain(&x.rho)
+            .chain(&x.e_zz)
+            .all(|c| c.is_finite())
+    };
+    if !(finite(&s) && finite(&s8)) {
+        return Err(FiberError::Unsupported {
+            what: "the series document needs coefficients in the double range, which this \
+                   law's leave (they grow like nu_c^k; see `fibernet series`)",
+        });
+    }
     let nuc = nu_c(eta)?;
     let nu0 = s.nu[0];
     let mut v = Values::default();

@@ -20,7 +20,7 @@ const ROUNDING: f64 = 1e-12;
 /// `None` where the series is refused.
 pub(crate) fn nu_terms(law: &PaperLaw, kernel: Kernel) -> Option<(f64, f64)> {
     let s = small_stretch_series(law, kernel, 2).ok()?;
-    Some((s.nu[1], s.nu[2]))
+    (s.nu[1].is_finite() && s.nu[2].is_finite()).then_some((s.nu[1], s.nu[2]))
 }
 
 pub(crate) fn evaluate(law: &PaperLaw, kernel: Kernel) -> Result<Eval, FiberError> {
