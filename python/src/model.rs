@@ -282,10 +282,7 @@ impl PyModel {
     /// numerics (as `fibernet derive TOPIC`). `LinearLaw` is derived as
     /// `PaperLaw.material_linear()`.
     fn derive(&self, py: Python<'_>, topic: &str) -> PyResult<String> {
-        let names: Vec<&str> = fibernet::report::derive::topics()
-            .iter()
-            .map(|t| t.name)
-            .collect();
+        let names: Vec<&str> = fibernet::report::derive::topics().map(|t| t.name).collect();
         if !names.contains(&topic) {
             return Err(argument(format!(
                 "TOPIC must be one of {}, got {topic}",

@@ -25,5 +25,8 @@ def test_tour(tmp_path):
     for name in ["uniaxial-sweep.png", "cell-fields.png", "n-eta.png"]:
         data = (tmp_path / name).read_bytes()
         assert data.startswith(b"\x89PNG") and len(data) > 10_000, name
-    assert len(list((tmp_path / "figures").glob("*.svg"))) == 30
+    # As many panels as the repository's committed gallery (docs/figures), which
+    # `fibernet figures` regenerates.
+    gallery = EXAMPLES.parents[1] / "docs" / "figures"
+    assert len(list((tmp_path / "figures").glob("*.svg"))) == len(list(gallery.glob("*.svg")))
     assert "nu(lz = 1.02): series" in r.stdout
