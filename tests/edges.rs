@@ -60,14 +60,8 @@ fn rel(a: f64, b: f64) -> f64 {
 }
 
 fn check_point(p: &UniaxialPoint) -> Result<(), String> {
+    // serde_json writes a NaN as null, so NaN is looked for in the fields themselves (below).
     let v = serde_json::to_value(p).unwrap();
-    for (k, x) in v.as_object().unwrap() {
-        if let Some(f) = x.as_f64()
-            && f.is_nan()
-        {
-            return Err(format!("{k} is NaN"));
-        }
-    }
     nulls_have_logs(&v)?;
     let fields = [
         p.stretch,
