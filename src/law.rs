@@ -250,6 +250,17 @@ impl PaperLaw {
     }
 }
 
+/// `(k + 1)/(k + 2)`, the coefficients of `U/e^2` in powers of `u = e/eps*` (below).
+const SERIES: [f64; 25] = {
+    let mut c = [0.0; 25];
+    let mut k = 0;
+    while k < 25 {
+        c[k] = (k as f64 + 1.0) / (k as f64 + 2.0);
+        k += 1;
+    }
+    c
+};
+
 impl FiberLaw for PaperLaw {
     #[inline]
     fn taut_ratio<D: Number>(&self, e: D, gap: Option<D>) -> D {
@@ -278,9 +289,17 @@ impl FiberLaw for PaperLaw {
         let u = e / self.eps_star;
         let es2 = self.eps_star * self.eps_star;
         if u.re() < 0.2 {
+            // Terms until u^k < 1e-17 (8 at u = 0.005, 17 at u = 0.1, 25 at u = 0.2): the
+            // network solver evaluates this once per fiber and iteration.
+            let terms = match u.re() {
+                x if x < 5e-3 => 8,
+                x if x < 0.03 => 12,
+                x if x < 0.1 => 18,
+                _ => 25,
+            };
             let mut acc = D::zero();
-            for k in (0..25).rev() {
-                acc = acc * u + (k as f64 + 1.0) / (k as f64 + 2.0);
+            for k in (0..terms).rev() {
+                acc = acc * u + SERIES[k];
             }
             // e^2 rather than eps*^2 u^2: eps*^2 overflows for eps* above 1e154.
             return acc * e * e;

@@ -170,11 +170,12 @@ fn the_seed_fixes_the_file() {
     assert_eq!(a, b);
     let c = network_to_json(&generate(&GenerateOptions { seed: 43, ..opts }).unwrap());
     assert_ne!(a, c);
-    // The file this generator wrote for seed 42 when it was committed (IEEE arithmetic and
+    // The file this generator (meta "generator": "...shortest-first/2") wrote for seed 42 when
+    // it was committed (IEEE arithmetic and
     // ChaCha8 only, so the same on every machine); a change here breaks reproducibility of
     // published networks and must be a new generator name in "meta".
     println!("fnv = {:#x}", fnv(&a));
     assert_eq!(fnv(&a), PINNED);
 }
 
-const PINNED: u64 = 0xc75ebd82e00d3db6;
+const PINNED: u64 = 0xd63dc4db423ffda4;

@@ -531,3 +531,100 @@ fn connectivity_12_follows_the_affine_model_at_low_stretch_and_the_gap_closes_wi
     // z = 12 and 20 both reach; the gap from z = 6 is clear.
     assert!(gaps[0] > 1.3 * gaps[1] && gaps[0] > 1.3 * gaps[2]);
 }
+
+/// The Hessian at a random admissible state as a dense matrix (free dofs), for checks against
+/// nalgebra's symmetric eigen-decomposition (an independent method).
+fn dense_hessian(sys: &System, h: &[f64]) -> nalgebra::DMatrix<f64> {
+    let n = sys.free_count();
+    let mut m = nalgebra::DMatrix::zeros(n, n);
+    for c in 0..n {
+        let mut e = vec![0.0; n];
+        e[c] = 1.0;
+        let col = sys.hessian_times(h, &e);
+        for r in 0..n {
+            m[(r, c)] = col[r];
+        }
+    }
+    m
+}
+
+#[test]
+fn inertia_count_matches_the_dense_eigenvalues() {
+    // A compressed state (lateral squeeze): T/l < 0 on buckled fibers makes H indefinite.
+    let net = small_net(6.0, 8.0, 5);
+    let law = PaperLaw::new(0.05, 0.3).unwrap();
+    let n = net.nodes().len();
+    let mut fixed = vec![false; 2 * n];
+    for &i in net.group("bottom").unwrap() {
+        fixed[2 * i] = true;
+        fixed[2 * i + 1] = true;
+    }
+    let sys = System::new(&net, &Constraints { fixed }).unwrap();
+    let mut rng = Lcg(17);
+    for (sx, sy) in [(1.0, 1.0), (0.9, 1.1), (0.8, 1.05)] {
+        let x: Vec<[f64; 2]> = net
+            .nodes()
+            .iter()
+            .map(|p| [sx * p[0] + 0.02 * rng.next(), sy * p[1] + 0.02 * rng.next()])
+            .collect();
+        let h = sys.evaluate(&net, &law, &x, true).unwrap().hessian;
+        let eig = dense_hessian(&sys, &h).symmetric_eigenvalues();
+        let mut sorted: Vec<f64> = eig.iter().copied().collect();
+        sorted.sort_by(f64::total_cmp);
+        // Thresholds halfway between neighbouring eigenvalues (never on one).
+        for k in [0, 1, sorted.len() / 3, sorted.len() / 2, sorted.len() - 1] {
+            let sigma = if k == 0 {
+                sorted[0] - 1.0
+            } else {
+                0.5 * (sorted[k - 1] + sorted[k])
+            };
+            let count = sys.eigenvalues_below(&h, sigma).unwrap();
+            assert_eq!(count, k, "state ({sx}, {sy}), sigma {sigma}");
+        }
+    }
+}
+
+#[test]
+fn a_hinged_rigid_cluster_is_counted_as_one_mechanism_and_changes_nothing_else() {
+    // A rigid triangle hanging from one node of the network near a free side (inside the
+    // bounding box, outside the central region) turns about that
+    // node at zero energy: one mechanism, at every step, and the grip force, the energy and the
+    // central region's fit are those of the network without it.
+    let net = small_net(10.0, 10.0, 3);
+    let (lo, hi) = net.bounding_box();
+    let mid_y = 0.5 * (lo[1] + hi[1]);
+    let hinge = (0..net.nodes().len())
+        .min_by(|&a, &b| {
+            let d = |i: usize| {
+                let p = net.nodes()[i];
+                (p[0] - lo[0]).abs() + (p[1] - mid_y).abs()
+            };
+            d(a).total_cmp(&d(b))
+        })
+        .unwrap();
+    let p = net.nodes()[hinge];
+    let mut nodes = net.nodes().to_vec();
+    let mut fibers = net.fibers().to_vec();
+    let (b, c) = (nodes.len(), nodes.len() + 1);
+    nodes.push([p[0] + 0.9, p[1] + 0.3]);
+    nodes.push([p[0] + 0.8, p[1] - 0.6]);
+    fibers.extend([[hinge, b], [b, c], [c, hinge]]);
+    let with = Network::new(nodes, fibers, None, net.groups().clone()).unwrap();
+    let law = PaperLaw::new(0.05, 0.3).unwrap();
+    let opts = NetworkUniaxialOptions::new(Stretch::Reduced(0.5), 4);
+    let plain = network_uniaxial(&net, &law, &opts, |_, _| {}).unwrap();
+    let hinged = network_uniaxial(&with, &law, &opts, |_, _| {}).unwrap();
+    assert_eq!(hinged.removed_nodes, 0);
+    for (a, b) in plain.steps.iter().zip(&hinged.steps) {
+        assert_eq!((a.mechanisms, a.regularized), (0, false));
+        assert_eq!((b.mechanisms, b.regularized), (1, true));
+        for (x, y, what) in [
+            (a.grip_force, b.grip_force, "grip force"),
+            (a.energy, b.energy, "energy"),
+            (a.lambda_x, b.lambda_x, "lambda_x"),
+            (a.k, b.k, "k"),
+        ] {
+            assert!((x - y).abs() <= 1e-9 * x.abs(), "{what}: {x} vs {y}");
+        }
+    }
+}

@@ -417,20 +417,29 @@ fn clip(
     let big = (0..count)
         .max_by_key(|&c| (size[c], usize::MAX - c))
         .unwrap_or(0);
+    // Its nodes numbered along a Z-order curve and its fibers sorted by node, so that the
+    // solver's assembly touches nearby memory (docs/NETWORK.md §4).
+    let (lo, _) = net.bounding_box();
+    let mut kept: Vec<usize> = (0..net.nodes().len())
+        .filter(|&i| label[i] == big)
+        .collect();
+    kept.sort_by_cached_key(|&i| {
+        let p = net.nodes()[i];
+        (super::system::morton(p[0] - lo[0], p[1] - lo[1]), i)
+    });
     let mut index = vec![usize::MAX; net.nodes().len()];
-    let mut nodes = Vec::new();
-    for (i, &p) in net.nodes().iter().enumerate() {
-        if label[i] == big {
-            index[i] = nodes.len();
-            nodes.push(p);
-        }
+    let mut nodes = Vec::with_capacity(kept.len());
+    for &i in &kept {
+        index[i] = nodes.len();
+        nodes.push(net.nodes()[i]);
     }
-    let fibers: Vec<[usize; 2]> = net
+    let mut fibers: Vec<[usize; 2]> = net
         .fibers()
         .iter()
         .filter(|&&[i, _]| label[i] == big)
-        .map(|&[i, j]| [index[i], index[j]])
+        .map(|&[i, j]| [index[i].min(index[j]), index[i].max(index[j])])
         .collect();
+    fibers.sort_unstable();
     let band = opts.grip_band;
     let mut groups = BTreeMap::new();
     let (a, b) = match geo {
@@ -463,7 +472,8 @@ fn clip(
     let mut meta = serde_json::Map::new();
     meta.insert(
         "generator".into(),
-        "fibernet poisson-disk shortest-first/1".into(),
+        // /2: as /1 (same nodes and fibers), numbered along a Z-order curve.
+        "fibernet poisson-disk shortest-first/2".into(),
     );
     meta.insert("seed".into(), opts.seed.into());
     meta.insert("z_target".into(), opts.z.into());

@@ -4,7 +4,7 @@
 //! step cap that keeps every fiber below its lock.
 
 use super::graph::Network;
-use super::system::System;
+use super::system::{Factor, System};
 use crate::law::FiberLaw;
 
 /// Tolerances of the equilibrium solver.
@@ -43,7 +43,17 @@ pub struct NewtonReport {
     /// The Hessian at the solution factors only with a shift of `1e-10` of its largest diagonal:
     /// the state has zero-energy modes (mechanisms), regularized away.
     pub regularized: bool,
+    /// Cholesky factorizations made (Newton steps, shifts and the final stability check; the
+    /// other iterations were chord steps with an earlier factor).
+    pub factorizations: usize,
+    /// Zero-energy modes at the solution (eigenvalues of the Hessian below
+    /// [`MECHANISM_LEVEL`] of its largest diagonal, counted by inertia); 0 unless `regularized`.
+    pub mechanisms: usize,
 }
+
+/// Eigenvalues of the Hessian below this fraction of its largest diagonal entry are counted
+/// as mechanisms (zero-energy modes) of a converged state.
+pub const MECHANISM_LEVEL: f64 = 1e-8;
 
 /// A failed solve: why, and the relative residual then.
 #[derive(Debug, Clone, PartialEq)]
@@ -76,7 +86,7 @@ fn step_cap<L: FiberLaw>(
     for (&[i, j], &l0) in net.fibers().iter().zip(net.rest_lengths()) {
         let d = [x[j][0] - x[i][0], x[j][1] - x[i][1]];
         let dd = [delta(j, 0) - delta(i, 0), delta(j, 1) - delta(i, 1)];
-        let l = d[0].hypot(d[1]);
+        let l = super::system::length(d);
         let e = l / l0 - 1.0;
         let r = l0 * (1.0 + e + fraction * (es - e));
         let (a, b, c) = (dot(&dd, &dd), dot(&d, &dd), l * l - r * r);
@@ -121,14 +131,59 @@ pub fn minimize<L: FiberLaw>(
     x: &mut [[f64; 2]],
     opts: &SolverOptions,
 ) -> Result<NewtonReport, NewtonFailure> {
+    minimize_reusing(sys, net, law, x, opts, &mut None)
+}
+
+/// Chord steps (with the last factor) are tried only below this relative residual, where
+/// Newton's quadratic phase has begun and the last factor is close to the Hessian here.
+const CHORD_START: f64 = 1e-5;
+
+/// A chord step is kept while it shrinks the residual at least this much; a slower step
+/// makes the next iteration refactor.
+const CHORD_CONTRACTION: f64 = 0.1;
+
+/// [`minimize`], starting from (and returning in `factor`) a Cholesky factor of a nearby
+/// Hessian: the factor of the previous load step's solution.
+///
+/// A factorization costs about ten times a solve with it on these matrices (docs/NETWORK.md
+/// §4), so a step may reuse the last factor (a chord step `p = -F^-1 g`, a descent direction
+/// since `F` is positive definite) as long as each such step shrinks the relative residual by
+/// [`CHORD_CONTRACTION`]; otherwise the next iteration factors the Hessian at the current
+/// state (the Newton step). Convergence always ends with a factorization of the true Hessian
+/// at the solution (the stability check), which is handed back in `factor`.
+///
+/// # Errors
+/// As [`minimize`].
+pub fn minimize_reusing<L: FiberLaw>(
+    sys: &System,
+    net: &Network,
+    law: &L,
+    x: &mut [[f64; 2]],
+    opts: &SolverOptions,
+    factor: &mut Option<Factor>,
+) -> Result<NewtonReport, NewtonFailure> {
     let mut shifted = 0;
+    let mut factorizations = 0;
     let mut residual = f64::INFINITY;
+    // Whether `factor` was made at the current state (else it is stale: a chord step).
+    let mut fresh = false;
+    let mut chord_residual: Option<f64> = None;
     for it in 0..=opts.max_iterations {
         let ev = sys.evaluate(net, law, x, true).map_err(|e| NewtonFailure {
             reason: e.to_string(),
             residual,
         })?;
         residual = relative_residual(sys, &ev.gradient, ev.max_tension);
+        if residual > CHORD_START {
+            // Far from the solution the Hessian changes too much between iterations.
+            *factor = None;
+        }
+        if let Some(before) = chord_residual.take()
+            && residual > CHORD_CONTRACTION * before
+        {
+            // The last chord step converged too slowly: factor here.
+            *factor = None;
+        }
         // Every free force below the tolerance, or below its own rounding level where that is
         // larger (tiny strains; components along very stiff fibers).
         let resolved = (0..ev.gradient.len()).all(|d| {
@@ -136,95 +191,122 @@ pub fn minimize<L: FiberLaw>(
                 || ev.gradient[d].abs() <= (opts.tolerance * ev.max_tension).max(ev.force_noise[d])
         });
         let fail = |reason: String| NewtonFailure { reason, residual };
+        let report = |regularized, factorizations| NewtonReport {
+            iterations: it,
+            residual,
+            shifted,
+            regularized,
+            factorizations,
+            mechanisms: 0,
+        };
         if sys.free_count() == 0 {
             return Ok(NewtonReport {
-                iterations: it,
                 residual: 0.0,
-                shifted,
-                regularized: false,
+                ..report(false, factorizations)
             });
         }
-        let plain = sys
-            .factor(&ev.hessian, 0.0)
-            .map_err(|e| fail(e.to_string()))?;
         let md = sys.max_diagonal(&ev.hessian).max(f64::MIN_POSITIVE);
         if resolved {
-            if plain.is_some() {
-                return Ok(NewtonReport {
-                    iterations: it,
-                    residual,
-                    shifted,
-                    regularized: false,
-                });
+            // The stability check: the true Hessian factors, and no pivot is tiny (a zero-energy
+            // mode can leave a pivot of rounding size on either side of zero).
+            factorizations += 1;
+            let plain = sys
+                .factor(&ev.hessian, 0.0)
+                .map_err(|e| fail(e.to_string()))?;
+            let level = MECHANISM_LEVEL * md;
+            let small = plain.as_ref().map(|f| f.small_pivots(level));
+            if let (Some(f), Some(0)) = (plain, small) {
+                *factor = Some(f);
+                return Ok(report(false, factorizations));
             }
-            if sys
+            factorizations += 1;
+            if let Some(f) = sys
                 .factor(&ev.hessian, 1e-10 * md)
                 .map_err(|e| fail(e.to_string()))?
-                .is_some()
             {
+                // Positive semi-definite up to 1e-10 of the largest diagonal: the zero-energy
+                // modes are the eigenvalues below `level`, counted by inertia.
+                factorizations += 1;
+                let mechanisms = sys
+                    .eigenvalues_below(&ev.hessian, level)
+                    .map_err(|e| fail(e.to_string()))?;
+                *factor = Some(f);
                 return Ok(NewtonReport {
-                    iterations: it,
-                    residual,
-                    shifted,
-                    regularized: true,
+                    mechanisms,
+                    ..report(true, factorizations)
                 });
             }
+            *factor = None;
         }
         if it == opts.max_iterations {
             break;
         }
-        let factor = match plain {
-            Some(f) => f,
-            None => {
-                shifted += 1;
-                let mut tau = 1e-8 * md;
-                loop {
-                    if let Some(f) = sys
-                        .factor(&ev.hessian, tau)
-                        .map_err(|e| fail(e.to_string()))?
-                    {
-                        break f;
-                    }
-                    tau *= 10.0;
-                    if tau > 1e4 * md {
-                        return Err(fail("the Hessian does not factor with any shift".into()));
-                    }
+        let newton = |factor: &mut Option<Factor>,
+                      factorizations: &mut usize,
+                      shifted: &mut usize|
+         -> Result<(), NewtonFailure> {
+            *factorizations += 1;
+            if let Some(f) = sys
+                .factor(&ev.hessian, 0.0)
+                .map_err(|e| fail(e.to_string()))?
+            {
+                *factor = Some(f);
+                return Ok(());
+            }
+            *shifted += 1;
+            let mut tau = 1e-8 * md;
+            loop {
+                *factorizations += 1;
+                if let Some(f) = sys
+                    .factor(&ev.hessian, tau)
+                    .map_err(|e| fail(e.to_string()))?
+                {
+                    *factor = Some(f);
+                    return Ok(());
+                }
+                tau *= 10.0;
+                if tau > 1e4 * md {
+                    return Err(fail("the Hessian does not factor with any shift".into()));
                 }
             }
         };
+        if factor.is_none() {
+            newton(factor, &mut factorizations, &mut shifted)?;
+            fresh = true;
+        }
         let g = sys.gather(&ev.gradient);
         let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
-        let p = factor.solve(&minus_g);
-        let gp = dot(&g, &p);
-        if gp.is_nan() || gp >= 0.0 {
-            if resolved {
-                return Err(fail(
-                    "a saddle point: zero force but the Hessian is not positive definite".into(),
-                ));
+        // A stale factor that gives no descent or no decrease is replaced by a fresh one and
+        // the step retried; a fresh one that fails ends the solve.
+        let step = loop {
+            let f = factor.as_ref().expect("a factor was just made");
+            let p = f.solve(&minus_g);
+            let gp = dot(&g, &p);
+            let outcome = if gp.is_nan() || gp >= 0.0 {
+                Err(if resolved {
+                    "a saddle point: zero force but the Hessian is not positive definite".into()
+                } else {
+                    format!("no descent direction (g.p = {gp:.3e})")
+                })
+            } else {
+                line_search(sys, net, law, x, &p, gp, ev.energy, ev.energy_noise, opts)
+                    .ok_or_else(|| "the line search found no decrease".to_string())
+            };
+            match outcome {
+                Ok(trial) => break trial,
+                Err(reason) if fresh => return Err(fail(reason)),
+                Err(_) => {
+                    newton(factor, &mut factorizations, &mut shifted)?;
+                    fresh = true;
+                }
             }
-            return Err(fail(format!("no descent direction (g.p = {gp:.3e})")));
+        };
+        if !fresh {
+            chord_residual = Some(residual);
         }
-        let mut alpha = step_cap(sys, net, law, x, &p, opts.lock_fraction);
-        let e0 = ev.energy;
-        let noise = ev.energy_noise;
-        let mut trial = x.to_vec();
-        let mut accepted = false;
-        for _ in 0..60 {
-            trial.copy_from_slice(x);
-            sys.step(&mut trial, &p, alpha);
-            let et = sys.energy(net, law, &trial);
-            // Armijo, up to the energy's rounding level (below it a decrease cannot be seen;
-            // the force residual decides convergence).
-            if et <= e0 + 1e-4 * alpha * gp + noise {
-                accepted = true;
-                break;
-            }
-            alpha *= 0.5;
-        }
-        if !accepted {
-            return Err(fail("the line search found no decrease".into()));
-        }
-        x.copy_from_slice(&trial);
+        // The factor belongs to the state before the step: the next use is a chord step.
+        fresh = false;
+        x.copy_from_slice(&step);
     }
     Err(NewtonFailure {
         reason: format!(
@@ -233,4 +315,34 @@ pub fn minimize<L: FiberLaw>(
         ),
         residual,
     })
+}
+
+/// Armijo backtracking along `p` from `x` (energy `e0`, slope `gp`), starting at the lock cap:
+/// the accepted positions, or `None` after 60 halvings.
+#[allow(clippy::too_many_arguments)]
+fn line_search<L: FiberLaw>(
+    sys: &System,
+    net: &Network,
+    law: &L,
+    x: &[[f64; 2]],
+    p: &[f64],
+    gp: f64,
+    e0: f64,
+    noise: f64,
+    opts: &SolverOptions,
+) -> Option<Vec<[f64; 2]>> {
+    let mut alpha = step_cap(sys, net, law, x, p, opts.lock_fraction);
+    let mut trial = x.to_vec();
+    for _ in 0..60 {
+        trial.copy_from_slice(x);
+        sys.step(&mut trial, p, alpha);
+        let et = sys.energy(net, law, &trial);
+        // Armijo, up to the energy's rounding level (below it a decrease cannot be seen;
+        // the force residual decides convergence).
+        if et <= e0 + 1e-4 * alpha * gp + noise {
+            return Some(trial);
+        }
+        alpha *= 0.5;
+    }
+    None
 }

@@ -10,12 +10,15 @@
 use super::graph::Network;
 use crate::error::FiberError;
 use crate::law::FiberLaw;
-use faer::Side;
-use faer::linalg::solvers::Solve;
-use faer::sparse::linalg::LltError;
-use faer::sparse::linalg::solvers::{Llt, SymbolicLlt};
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::llt::factor::LltError;
+use faer::sparse::linalg::cholesky::{
+    LltRef, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
+};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
+use faer::{Conj, Par, Side};
 use num_dual::Dual64;
+use std::sync::Arc;
 
 /// Tension `T(e)`, stiffness `T'(e)` and energy `U(e)` of `law` at strain `e` (branch by the sign
 /// of `e`; `e = 0` is taut).
@@ -28,6 +31,29 @@ pub fn fiber_response<L: FiberLaw>(law: &L, e: f64) -> (f64, f64, f64) {
         law.taut_tension(d)
     };
     (t.re, t.eps, law.energy(e))
+}
+
+/// Length of a fiber vector `d`, `sqrt(d_x^2 + d_y^2)`: coordinates are bounded by the domain
+/// (at most a few thousand fiber lengths), so the squares neither overflow nor underflow for
+/// any fiber longer than `1e-150`, and this is several times cheaper than `hypot`.
+#[inline]
+pub fn length(d: [f64; 2]) -> f64 {
+    (d[0] * d[0] + d[1] * d[1]).sqrt()
+}
+
+/// The Z-order (Morton) key of a point with non-negative coordinates, on a grid of cells of
+/// one mean fiber length: nodes sorted by it are numbered cell by cell along a space-filling
+/// curve, so the fibers of a node reach nearby numbers.
+pub fn morton(x: f64, y: f64) -> u64 {
+    let spread = |v: f64| {
+        let mut v = (v as u64).min(u32::MAX as u64);
+        v = (v | (v << 16)) & 0x0000_FFFF_0000_FFFF;
+        v = (v | (v << 8)) & 0x00FF_00FF_00FF_00FF;
+        v = (v | (v << 4)) & 0x0F0F_0F0F_0F0F_0F0F;
+        v = (v | (v << 2)) & 0x3333_3333_3333_3333;
+        (v | (v << 1)) & 0x5555_5555_5555_5555
+    };
+    spread(x) | (spread(y) << 1)
 }
 
 /// Which degrees of freedom (`2 i + c` for node `i`, component `c`) are prescribed.
@@ -44,11 +70,13 @@ pub struct System {
     free_of: Vec<u32>,
     n_free: usize,
     symbolic: SymbolicSparseColMat<usize>,
-    llt_symbolic: SymbolicLlt<usize>,
+    llt_symbolic: Arc<SymbolicCholesky<usize>>,
     /// For each fiber, the value slots of the 10 upper-triangle entries of its 4 x 4 block
     /// (`u32::MAX` where a dof is prescribed).
     slots: Vec<[u32; 10]>,
     diag: Vec<usize>,
+    /// `1/L0` of every fiber.
+    inv_rest: Vec<f64>,
 }
 
 /// The (row, column) pairs of the upper triangle of a 4 x 4 block, in slot order.
@@ -147,12 +175,20 @@ impl System {
             .collect();
         let diag = (0..n_free).map(|c| col_ptr[c + 1] - 1).collect();
         let symbolic = SymbolicSparseColMat::new_checked(n_free, n_free, col_ptr, None, row_idx);
-        let llt_symbolic = SymbolicLlt::try_new(symbolic.as_ref(), Side::Upper).map_err(|e| {
-            FiberError::NoConvergence {
-                solver: "network Hessian (symbolic Cholesky)",
-                reason: format!("{e:?}"),
-            }
+        // Approximate minimum degree: on these graphs it gave less fill than a geometric
+        // nested dissection (2.97e6 against 3.02e6 factor entries at 70 x 70, z = 12) and
+        // faer's default supernode relaxation the fewest flops (docs/NETWORK.md §4).
+        let llt_symbolic = factorize_symbolic_cholesky(
+            symbolic.as_ref(),
+            Side::Upper,
+            SymmetricOrdering::Amd,
+            Default::default(),
+        )
+        .map_err(|e| FiberError::NoConvergence {
+            solver: "network Hessian (symbolic Cholesky)",
+            reason: format!("{e:?}"),
         })?;
+        let llt_symbolic = Arc::new(llt_symbolic);
         Ok(Self {
             free_of,
             n_free,
@@ -160,6 +196,7 @@ impl System {
             llt_symbolic,
             slots,
             diag,
+            inv_rest: net.rest_lengths().iter().map(|l| l.recip()).collect(),
         })
     }
 
@@ -177,6 +214,11 @@ impl System {
     /// Number of stored Hessian entries (upper triangle).
     pub fn nonzeros(&self) -> usize {
         self.symbolic.row_idx().len()
+    }
+
+    /// Number of stored entries of the Cholesky factor (8 bytes each).
+    pub fn factor_nonzeros(&self) -> usize {
+        self.llt_symbolic.len_val()
     }
 
     /// Evaluate the energy, forces and (with `hessian`) the Hessian at positions `x`.
@@ -204,7 +246,7 @@ impl System {
         };
         for (f, (&[i, j], &l0)) in net.fibers().iter().zip(net.rest_lengths()).enumerate() {
             let d = [x[j][0] - x[i][0], x[j][1] - x[i][1]];
-            let l = d[0].hypot(d[1]);
+            let l = length(d);
             if l.is_nan() || l <= 0.0 {
                 return Err(FiberError::NotANumber {
                     at: "a fiber of zero current length",
@@ -221,31 +263,28 @@ impl System {
             }
             let (t, dt, u) = fiber_response(law, e);
             energy += l0 * u;
-            max_tension = max_tension.max(t.abs());
-            noise += l0 * t.abs() * (1.0 + e.abs());
+            let t_abs = t.abs();
+            max_tension = max_tension.max(t_abs);
+            noise += l0 * t_abs * (1.0 + e.abs());
+            let inv_l = l.recip();
+            let n = [d[0] * inv_l, d[1] * inv_l];
+            // `T'/L0`, the axial stiffness.
+            let a = dt * self.inv_rest[f];
             let size = x[i][0].abs().max(x[i][1].abs()) + x[j][0].abs().max(x[j][1].abs());
-            let n_abs = [(d[0] / l).abs(), (d[1] / l).abs()];
+            let scale = 16.0 * f64::EPSILON;
             for c in 0..2 {
-                let v = 16.0 * f64::EPSILON * (dt.abs() * size / l0 * n_abs[c] + t.abs());
+                let v = scale * (a.abs() * size * n[c].abs() + t_abs);
                 force_noise[2 * i + c] += v;
                 force_noise[2 * j + c] += v;
-            }
-            let n = [d[0] / l, d[1] / l];
-            for c in 0..2 {
                 gradient[2 * i + c] -= t * n[c];
                 gradient[2 * j + c] += t * n[c];
             }
             if hessian {
-                let (a, b) = (dt / l0, t / l);
+                let b = t * inv_l;
+                let (xx, xy, yy) = (n[0] * n[0], n[0] * n[1], n[1] * n[1]);
                 let k = [
-                    [
-                        a * n[0] * n[0] + b * (1.0 - n[0] * n[0]),
-                        (a - b) * n[0] * n[1],
-                    ],
-                    [
-                        (a - b) * n[0] * n[1],
-                        a * n[1] * n[1] + b * (1.0 - n[1] * n[1]),
-                    ],
+                    [a * xx + b * (1.0 - xx), (a - b) * xy],
+                    [(a - b) * xy, a * yy + b * (1.0 - yy)],
                 ];
                 let s = &self.slots[f];
                 for (q, &(p, r)) in PAIRS.iter().enumerate() {
@@ -271,7 +310,7 @@ impl System {
         let lock = law.lock_strain().unwrap_or(f64::INFINITY);
         let mut energy = 0.0;
         for (&[i, j], &l0) in net.fibers().iter().zip(net.rest_lengths()) {
-            let l = (x[j][0] - x[i][0]).hypot(x[j][1] - x[i][1]);
+            let l = length([x[j][0] - x[i][0], x[j][1] - x[i][1]]);
             let e = l / l0 - 1.0;
             if e.is_nan() || e >= lock || l.is_nan() || l <= 0.0 {
                 return f64::INFINITY;
@@ -303,14 +342,69 @@ impl System {
             h
         };
         let mat = SparseColMatRef::new(self.symbolic.as_ref(), v);
-        match Llt::try_new_with_symbolic(self.llt_symbolic.clone(), mat, Side::Upper) {
-            Ok(llt) => Ok(Some(Factor { llt })),
-            Err(LltError::Numeric(_)) => Ok(None),
-            Err(e) => Err(FiberError::NoConvergence {
-                solver: "network Hessian (Cholesky)",
-                reason: format!("{e:?}"),
-            }),
+        let oom = |what: &str| FiberError::NoConvergence {
+            solver: "network Hessian (Cholesky)",
+            reason: format!("out of memory ({what})"),
+        };
+        let sym = &*self.llt_symbolic;
+        let mut values = Vec::new();
+        values
+            .try_reserve_exact(sym.len_val())
+            .map_err(|_| oom("the factor"))?;
+        values.resize(sym.len_val(), 0.0);
+        let scratch = sym.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default());
+        let mut buf = MemBuffer::try_new(scratch).map_err(|_| oom("workspace"))?;
+        match sym.factorize_numeric_llt(
+            &mut values,
+            mat,
+            Side::Upper,
+            Default::default(),
+            Par::Seq,
+            MemStack::new(&mut buf),
+            Default::default(),
+        ) {
+            Ok(_) => Ok(Some(Factor {
+                symbolic: Arc::clone(&self.llt_symbolic),
+                values,
+            })),
+            Err(LltError::NonPositivePivot { .. }) => Ok(None),
         }
+    }
+
+    /// The number of eigenvalues of the Hessian `h` below `sigma` (Sylvester's law of inertia:
+    /// the negative pivots of the `L D L^T` factorization of `H - sigma I`). With `H` known to
+    /// be positive semi-definite up to rounding and `sigma` a small multiple of its largest
+    /// diagonal, this counts its zero-energy modes (mechanisms).
+    ///
+    /// # Errors
+    /// [`FiberError::NoConvergence`] if faer fails (out of memory, or an exactly zero pivot).
+    pub fn eigenvalues_below(&self, h: &[f64], sigma: f64) -> Result<usize, FiberError> {
+        use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
+        let fail = |reason: String| FiberError::NoConvergence {
+            solver: "network Hessian (inertia)",
+            reason,
+        };
+        let mut vals = h.to_vec();
+        for &s in &self.diag {
+            vals[s] -= sigma;
+        }
+        let mat = SparseColMatRef::new(self.symbolic.as_ref(), &vals);
+        let sym = &*self.llt_symbolic;
+        let mut values = vec![0.0; sym.len_val()];
+        let scratch = sym.factorize_numeric_ldlt_scratch::<f64>(Par::Seq, Default::default());
+        let mut buf = MemBuffer::try_new(scratch).map_err(|_| fail("out of memory".into()))?;
+        sym.factorize_numeric_ldlt(
+            &mut values,
+            mat,
+            Side::Upper,
+            LdltRegularization::default(),
+            Par::Seq,
+            MemStack::new(&mut buf),
+            Default::default(),
+        )
+        .map_err(|e| fail(format!("{e:?}")))?;
+        let negative = factor_diagonal(sym, &values).filter(|&d| d < 0.0).count();
+        Ok(negative)
     }
 
     /// `H x` for the Hessian values `h` (upper triangle stored) and a free vector `x`.
@@ -350,16 +444,55 @@ impl System {
     }
 }
 
+/// The diagonal of a numeric factor with the structure `sym`: the first entry of each column
+/// (simplicial), or the diagonal of each supernode's column-major block (supernodal).
+fn factor_diagonal<'a>(
+    sym: &'a SymbolicCholesky<usize>,
+    values: &'a [f64],
+) -> impl Iterator<Item = f64> + 'a {
+    use faer::sparse::linalg::cholesky::SymbolicCholeskyRaw;
+    let slots: Vec<usize> = match sym.raw() {
+        SymbolicCholeskyRaw::Simplicial(sn) => {
+            let cp = sn.col_ptr();
+            (0..sn.nrows()).map(|j| cp[j]).collect()
+        }
+        SymbolicCholeskyRaw::Supernodal(sn) => {
+            let (b, e) = (sn.supernode_begin(), sn.supernode_end());
+            let (rp, vp) = (sn.col_ptr_for_row_idx(), sn.col_ptr_for_val());
+            let mut out = Vec::with_capacity(sn.nrows());
+            for s in 0..sn.n_supernodes() {
+                let w = e[s] - b[s];
+                let m = w + (rp[s + 1] - rp[s]);
+                out.extend((0..w).map(|k| vp[s] + k * m + k));
+            }
+            out
+        }
+    };
+    slots.into_iter().map(move |k| values[k])
+}
+
 /// A Cholesky factorization of the (shifted) free Hessian.
 pub struct Factor {
-    llt: Llt<usize, f64>,
+    symbolic: Arc<SymbolicCholesky<usize>>,
+    values: Vec<f64>,
 }
 
 impl Factor {
+    /// How many pivots `L_jj^2` are below `threshold` (a tiny pivot of a positive definite
+    /// factorization bounds the smallest eigenvalue from above: the zero-energy modes).
+    pub fn small_pivots(&self, threshold: f64) -> usize {
+        factor_diagonal(&self.symbolic, &self.values)
+            .filter(|&l| l * l < threshold)
+            .count()
+    }
+
     /// Solve `(H + shift I) y = b`.
     pub fn solve(&self, b: &[f64]) -> Vec<f64> {
         let mut rhs = faer::Mat::from_fn(b.len(), 1, |i, _| b[i]);
-        self.llt.solve_in_place(rhs.as_mut());
+        let llt = LltRef::new(&self.symbolic, &self.values);
+        let scratch = self.symbolic.solve_in_place_scratch::<f64>(1, Par::Seq);
+        let mut buf = MemBuffer::new(scratch);
+        llt.solve_in_place_with_conj(Conj::No, rhs.as_mut(), Par::Seq, MemStack::new(&mut buf));
         (0..b.len()).map(|i| rhs[(i, 0)]).collect()
     }
 }

@@ -4,7 +4,7 @@
 //! the observables of the central region beside the affine model at the same stretch.
 
 use super::graph::Network;
-use super::solver::{NewtonReport, SolverOptions, minimize};
+use super::solver::{NewtonReport, SolverOptions, minimize_reusing};
 use super::system::{Constraints, System};
 use crate::error::FiberError;
 use crate::kernel::Kernel;
@@ -103,14 +103,19 @@ pub struct NetworkStep {
     pub energy: f64,
     /// Non-affinity `<|u - u_aff|^2>/(l^2 |F - I|^2)` over the region's nodes.
     pub gamma: f64,
-    /// Newton iterations (summed over the step's sub-steps).
+    /// Newton and chord iterations (summed over the step's sub-steps).
     pub iterations: usize,
+    /// Cholesky factorizations of the Hessian (summed over the sub-steps; the final stability
+    /// check of each sub-step included).
+    pub factorizations: usize,
     /// Largest free force over largest tension at the solution.
     pub residual: f64,
     /// Sub-steps the step took (1 unless it was split).
     pub substeps: usize,
     /// Zero-energy modes were regularized at the solution.
     pub regularized: bool,
+    /// How many zero-energy modes (mechanisms) the solution has (docs/NETWORK.md §4).
+    pub mechanisms: usize,
     /// The affine model at the same grip stretch.
     pub affine: AffineValues,
     /// Orientation histogram.
@@ -197,22 +202,34 @@ fn setup(net: &Network) -> Result<Setup, FiberError> {
             break;
         }
     }
+    // Number the kept nodes along a Z-order (Morton) curve of their positions and sort the
+    // fibers by their first node: the Hessian assembly then writes to nearby memory
+    // (docs/NETWORK.md §4), whatever order a file lists its nodes in.
+    let mut original: Vec<usize> = (0..n).filter(|&i| alive[i]).collect();
+    let (lo, _) = net.bounding_box();
+    let key = |i: usize| {
+        let p = net.nodes()[i];
+        super::system::morton((p[0] - lo[0]).max(0.0), (p[1] - lo[1]).max(0.0))
+    };
+    original.sort_by_cached_key(|&i| (key(i), i));
     let mut index = vec![usize::MAX; n];
-    let mut original = Vec::new();
-    for i in 0..n {
-        if alive[i] {
-            index[i] = original.len();
-            original.push(i);
-        }
+    for (k, &i) in original.iter().enumerate() {
+        index[i] = k;
     }
     let nodes: Vec<[f64; 2]> = original.iter().map(|&i| net.nodes()[i]).collect();
     let mut fibers = Vec::new();
     let mut rest = Vec::new();
-    for (&[i, j], &l0) in net.fibers().iter().zip(net.rest_lengths()) {
-        if alive[i] && alive[j] {
-            fibers.push([index[i], index[j]]);
-            rest.push(l0);
-        }
+    let mut kept: Vec<([usize; 2], f64)> = net
+        .fibers()
+        .iter()
+        .zip(net.rest_lengths())
+        .filter(|&(&[i, j], _)| alive[i] && alive[j])
+        .map(|(&[i, j], &l0)| ([index[i], index[j]], l0))
+        .collect();
+    kept.sort_by_key(|&([i, j], _)| (i.min(j), i.max(j)));
+    for ([i, j], l0) in kept {
+        fibers.push([i, j]);
+        rest.push(l0);
     }
     let remap = |g: &[usize]| -> Vec<usize> {
         g.iter().filter(|&&i| alive[i]).map(|&i| index[i]).collect()
@@ -421,9 +438,11 @@ fn observe<L: FiberLaw>(
         energy,
         gamma,
         iterations: 0,
+        factorizations: 0,
         residual: 0.0,
         substeps: 0,
         regularized: false,
+        mechanisms: 0,
         affine,
         histogram,
         positions: None,
@@ -443,7 +462,7 @@ fn admissible<L: FiberLaw>(net: &Network, law: &L, x: &[[f64; 2]]) -> bool {
         .iter()
         .zip(net.rest_lengths())
         .all(|(&[i, j], &l0)| {
-            let l = (x[j][0] - x[i][0]).hypot(x[j][1] - x[i][1]);
+            let l = super::system::length([x[j][0] - x[i][0], x[j][1] - x[i][1]]);
             l / l0 - 1.0 < es * (1.0 - 1e-9)
         })
 }
@@ -486,9 +505,12 @@ pub fn network_uniaxial<L: FiberLaw>(
     let mut lz_now = 1.0;
     let mut steps = Vec::with_capacity(opts.steps);
     let mut dl = (last - 1.0) / opts.steps as f64;
+    // The Cholesky factor of the last solution's Hessian, reused by the next solve.
+    let mut factor = None;
     for k in 1..=opts.steps {
         let target = 1.0 + (last - 1.0) * k as f64 / opts.steps as f64;
         let (mut iterations, mut substeps, mut report) = (0, 0, None::<NewtonReport>);
+        let mut factorizations = 0;
         let min_dl = (last - 1.0) * 1e-6 / opts.steps as f64;
         while lz_now < target {
             let step = dl.min(target - lz_now);
@@ -530,7 +552,14 @@ pub fn network_uniaxial<L: FiberLaw>(
                 trial[*i][1] = reference[*i][1];
             }
             let result = if admissible(&s.net, law, &trial) {
-                minimize(&s.system, &s.net, law, &mut trial, &opts.solver)
+                minimize_reusing(
+                    &s.system,
+                    &s.net,
+                    law,
+                    &mut trial,
+                    &opts.solver,
+                    &mut factor,
+                )
             } else {
                 Err(super::solver::NewtonFailure {
                     reason: "the predictor puts a fiber at its lock".into(),
@@ -540,6 +569,7 @@ pub fn network_uniaxial<L: FiberLaw>(
             match result {
                 Ok(rep) => {
                     iterations += rep.iterations;
+                    factorizations += rep.factorizations;
                     substeps += 1;
                     report = Some(rep);
                     history = Some((std::mem::replace(&mut x, trial), lz_now));
@@ -567,15 +597,19 @@ pub fn network_uniaxial<L: FiberLaw>(
             residual: 0.0,
             shifted: 0,
             regularized: false,
+            factorizations: 0,
+            mechanisms: 0,
         });
         let ev = s.system.evaluate(&s.net, law, &x, false)?;
         let grip: f64 = s.top.iter().map(|&i| ev.gradient[2 * i + 1]).sum();
         let (mut step, (f, c)) =
             observe(&s, law, &x, lz_now, opts.bins, ev.energy, grip / s.width)?;
         step.iterations = iterations;
+        step.factorizations = factorizations;
         step.residual = rep.residual;
         step.substeps = substeps;
         step.regularized = rep.regularized;
+        step.mechanisms = rep.mechanisms;
         if opts.positions {
             // Removed nodes follow the fitted affine map.
             let mut all: Vec<[f64; 2]> = net
