@@ -1,6 +1,7 @@
 //! Criterion benches of the discrete network (issue 10, "Speed and memory"): on a 70 x 70
 //! network with z = 12, one evaluation of energy + forces + Hessian, one Cholesky factorization
-//! of the Hessian; and one uniaxial load step (Newton to 1e-10) on a 30 x 30 network.
+//! of the Hessian; one uniaxial load step (Newton to 1e-10) on a 30 x 30 network; and the whole
+//! 20-step sweep to reduced stretch 0.9 on the 70 x 70 network.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use fibernet::PaperLaw;
@@ -60,6 +61,21 @@ fn benches(c: &mut Criterion) {
                 &small,
                 &law,
                 &NetworkUniaxialOptions::new(Stretch::Reduced(0.3), 1),
+                |_, _| {},
+            )
+            .unwrap()
+        })
+    });
+    g.finish();
+    // The issue's sweep: 70 x 70, z = 12, 20 load steps to reduced stretch 0.9.
+    let mut g = c.benchmark_group("network 70x70 z12 sweep");
+    g.sample_size(10);
+    g.bench_function("20 steps to reduced 0.9", |b| {
+        b.iter(|| {
+            network_uniaxial(
+                &net,
+                &law,
+                &NetworkUniaxialOptions::new(Stretch::Reduced(0.9), 20),
                 |_, _| {},
             )
             .unwrap()

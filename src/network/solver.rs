@@ -210,6 +210,7 @@ pub fn minimize_reusing<L: FiberLaw>(
             // The stability check: the true Hessian factors, and no pivot is tiny (a zero-energy
             // mode can leave a pivot of rounding size on either side of zero).
             factorizations += 1;
+            *factor = None;
             let plain = sys
                 .factor(&ev.hessian, 0.0)
                 .map_err(|e| fail(e.to_string()))?;
@@ -245,6 +246,8 @@ pub fn minimize_reusing<L: FiberLaw>(
                       factorizations: &mut usize,
                       shifted: &mut usize|
          -> Result<(), NewtonFailure> {
+            // Free the old factor first: two at once would double the peak memory.
+            *factor = None;
             *factorizations += 1;
             if let Some(f) = sys
                 .factor(&ev.hessian, 0.0)
