@@ -23,6 +23,7 @@ use crate::kernel::Kernel;
 use crate::kernel::stress::{Stress, stress};
 use crate::kinematics::Deformation;
 use crate::law::{FiberLaw, Law, check_law};
+use crate::network::{Network, NetworkSweep, NetworkUniaxialOptions, network_uniaxial};
 use crate::problems::cell::{CellFields, CellSolution, solve_cell, traction_curve};
 use crate::problems::uniaxial::{UniaxialPoint, solve_uniaxial, sweep_uniaxial_with_progress};
 use serde::Serialize;
@@ -265,6 +266,35 @@ impl<L: FiberLaw + Clone> Model<L> {
         let n = near_lock(&self.law)?;
         not_nan(n.c + n.d, "the near-lock law")?;
         Ok(n)
+    }
+
+    /// Uniaxial stretch of the discrete network `net` with this model's law, non-affine, with
+    /// the affine model's values (this model's kernel; `opts.kernel` is overridden) beside
+    /// every step; `progress(done, total)` after each load step.
+    ///
+    /// ```
+    /// use fibernet::network::{GenerateOptions, Geometry, NetworkUniaxialOptions, generate};
+    /// use fibernet::{Model, PaperLaw, Stretch};
+    /// let net = generate(&GenerateOptions::new(Geometry::Rect { width: 8.0, height: 8.0 }, 12.0, 1))?;
+    /// let model = Model::new(PaperLaw::new(0.05, 0.3)?)?;
+    /// let sweep = model.network_uniaxial(&net, &NetworkUniaxialOptions::new(Stretch::Reduced(0.3), 2), |_, _| {})?;
+    /// assert_eq!(sweep.steps.len(), 2);
+    /// # Ok::<(), fibernet::FiberError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`crate::network::network_uniaxial`].
+    pub fn network_uniaxial(
+        &self,
+        net: &Network,
+        opts: &NetworkUniaxialOptions,
+        progress: impl FnMut(usize, usize),
+    ) -> Result<NetworkSweep, FiberError> {
+        let opts = NetworkUniaxialOptions {
+            kernel: self.kernel,
+            ..*opts
+        };
+        network_uniaxial(net, &self.law, &opts, progress)
     }
 }
 

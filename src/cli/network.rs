@@ -6,7 +6,7 @@ use super::{LawArgs, UserError, parse_positive, parse_unit_open};
 use clap::{Args, Subcommand, ValueEnum};
 use fibernet::network::{
     GenerateOptions, Geometry, Network, NetworkUniaxialOptions, ensemble_summary, generate,
-    network_stats, network_uniaxial, read_network, write_network,
+    network_stats, network_uniaxial, read_network, to_svg, to_vtk, write_network,
 };
 use fibernet::problems::uniaxial::Stretch;
 use serde_json::{Map, Value, json};
@@ -22,12 +22,51 @@ pub(super) enum NetworkCommand {
         /// Write the network to this file (fibernet-network/1 JSON).
         #[arg(long)]
         out: Option<PathBuf>,
+        #[command(flatten)]
+        export: ExportArgs,
         /// Print one JSON document.
         #[arg(long)]
         json: bool,
     },
     /// Uniaxial stretch of a network (read or generated), beside the affine model.
     Uniaxial(UniaxialNetArgs),
+}
+
+/// Files for other programs: the network with per-fiber strain, tension and buckled flag.
+#[derive(Args, Debug, Clone)]
+pub(super) struct ExportArgs {
+    /// Write the network (the final state of a sweep) as legacy VTK polydata (ParaView, VisIt).
+    #[arg(long)]
+    vtk: Option<PathBuf>,
+    /// Write an SVG drawing of the network (the final state of a sweep), fibers coloured by strain.
+    #[arg(long)]
+    svg: Option<PathBuf>,
+}
+
+impl ExportArgs {
+    fn any(&self) -> bool {
+        self.vtk.is_some() || self.svg.is_some()
+    }
+
+    fn write<L: fibernet::FiberLaw>(
+        &self,
+        net: &Network,
+        law: &L,
+        x: &[[f64; 2]],
+        title: &str,
+    ) -> Result<(), UserError> {
+        let save = |flag: &str, path: &PathBuf, text: String| {
+            std::fs::write(path, text)
+                .map_err(|e| UserError(format!("{flag}: cannot write {}: {e}", path.display())))
+        };
+        if let Some(path) = &self.vtk {
+            save("--vtk", path, to_vtk(net, law, x, title)?)?;
+        }
+        if let Some(path) = &self.svg {
+            save("--svg", path, to_svg(net, law, x, title)?)?;
+        }
+        Ok(())
+    }
 }
 
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq)]
@@ -107,6 +146,8 @@ pub(super) struct UniaxialNetArgs {
     /// Write the final node positions here (JSON, same layout as "nodes").
     #[arg(long)]
     positions: Option<PathBuf>,
+    #[command(flatten)]
+    export: ExportArgs,
     /// Output format.
     #[arg(long, value_enum)]
     format: Option<Format>,
@@ -120,6 +161,7 @@ pub(super) fn run(cmd: NetworkCommand, out: &mut String) -> Result<(), UserError
         NetworkCommand::Generate {
             gen_args,
             out: file,
+            export,
             json,
         } => {
             let geo = gen_args.geometry();
@@ -127,6 +169,8 @@ pub(super) fn run(cmd: NetworkCommand, out: &mut String) -> Result<(), UserError
             if let Some(path) = file {
                 write_network(&net, &path)?;
             }
+            let title = format!("fibernet network, seed {}, z {}", gen_args.seed, gen_args.z);
+            export.write(&net, &fibernet::LinearLaw, net.nodes(), &title)?;
             let stats = network_stats(&net, &geo);
             out.push_str(&if json {
                 output::json(&stats)
@@ -192,11 +236,6 @@ fn flatten(step: &Value) -> Map<String, Value> {
 
 fn uniaxial(args: UniaxialNetArgs, out: &mut String) -> Result<(), UserError> {
     let law = args.law.law()?;
-    if args.law.kernel() != fibernet::Kernel::Virial {
-        return Err(UserError(
-            "--kernel must be virial for network (the discrete stress is the virial one)".into(),
-        ));
-    }
     let format = if args.json {
         Format::Json
     } else {
@@ -223,7 +262,8 @@ fn uniaxial(args: UniaxialNetArgs, out: &mut String) -> Result<(), UserError> {
     }
     let mut opts = NetworkUniaxialOptions::new(max, args.steps as usize);
     opts.bins = args.bins as usize;
-    opts.positions = args.positions.is_some();
+    opts.positions = args.positions.is_some() || args.export.any();
+    opts.kernel = args.law.kernel();
     let show = std::io::IsTerminal::is_terminal(&std::io::stderr());
     let mut runs: Vec<Value> = Vec::new();
     let mut head = Map::new();
@@ -252,6 +292,12 @@ fn uniaxial(args: UniaxialNetArgs, out: &mut String) -> Result<(), UserError> {
             std::fs::write(path, output::json(&doc)).map_err(|e| {
                 UserError(format!("--positions: cannot write {}: {e}", path.display()))
             })?;
+        }
+        if let (Some(last), 0) = (sweep.steps.last(), s)
+            && let Some(pos) = &last.positions
+        {
+            let title = format!("fibernet network uniaxial, lz = {}", last.stretch);
+            args.export.write(&net, &law, pos, &title)?;
         }
         if s == 0 {
             head.insert("grip_distance".into(), json!(sweep.grip_distance));

@@ -6,11 +6,13 @@
 //! * `file`: the `fibernet-network/1` JSON file ([`read_network`], [`write_network`]);
 //! * `generate`: random isotropic networks of target connectivity ([`generate`]);
 //! * `system`: the energy, the forces and the exact sparse Hessian, its Cholesky factor;
-//! * `solver`: Newton with a shifted factorization, Armijo backtracking, a step cap below the lock;
+//! * `solver`: Newton (and chord steps) with a shifted factorization, Armijo backtracking, a step
+//!   cap below the lock, mechanisms counted;
 //! * `uniaxial`: uniaxial stretch with load stepping and the observables
 //!   ([`network_uniaxial`]);
 //! * `affine`: the affine model of a discrete set of directions, the virial stress of a network;
-//! * `ensemble`: mean and standard error over seeds.
+//! * `ensemble`: mean and standard error over seeds;
+//! * `export`: legacy VTK and SVG of a (deformed) network ([`to_vtk`], [`to_svg`]).
 //!
 //! ```
 //! use fibernet::PaperLaw;
@@ -27,6 +29,7 @@
 
 pub mod affine;
 pub mod ensemble;
+pub mod export;
 pub mod file;
 pub mod generate;
 pub mod graph;
@@ -37,6 +40,7 @@ pub mod uniaxial;
 pub use crate::error::FiberError;
 pub use affine::{discrete_uniaxial_lateral, fiber_directions, virial_stress};
 pub use ensemble::ensemble_summary;
+pub use export::{FiberStates, fiber_states, to_svg, to_vtk};
 pub use file::{FORMAT, network_from_json, network_to_json, read_network, write_network};
 pub use generate::{
     BULK_MARGIN, GenerateOptions, Geometry, NetworkStats, generate, network_stats,

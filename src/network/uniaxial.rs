@@ -26,10 +26,14 @@ pub struct NetworkUniaxialOptions {
     pub solver: SolverOptions,
     /// Keep the node positions of every step.
     pub positions: bool,
+    /// The stress kernel of the affine model beside each step (the network's own stress is
+    /// the virial one whatever this is; docs/NETWORK.md §6).
+    pub kernel: Kernel,
 }
 
 impl NetworkUniaxialOptions {
-    /// `steps` equal steps up to `max`, 18 histogram bins, default solver, no positions.
+    /// `steps` equal steps up to `max`, 18 histogram bins, default solver, no positions, the
+    /// virial kernel for the affine values.
     pub fn new(max: Stretch, steps: usize) -> Self {
         Self {
             max,
@@ -37,6 +41,7 @@ impl NetworkUniaxialOptions {
             bins: 18,
             solver: SolverOptions::default(),
             positions: false,
+            kernel: Kernel::Virial,
         }
     }
 }
@@ -360,10 +365,11 @@ fn observe<L: FiberLaw>(
     law: &L,
     x: &[[f64; 2]],
     lz: f64,
-    bins: usize,
+    opts: &NetworkUniaxialOptions,
     energy: f64,
     grip_force: f64,
 ) -> Result<(NetworkStep, AffineMap), FiberError> {
+    let (bins, kernel) = (opts.bins, opts.kernel);
     let reference = s.net.nodes();
     let (f, c) = affine_fit(reference, x, &s.region_nodes);
     let (lambda_x, lambda_z) = (f[0][0], f[1][1]);
@@ -403,7 +409,7 @@ fn observe<L: FiberLaw>(
     }
     let nf = s.region_fibers.len().max(1) as f64;
     let k = lambda_z / lambda_x;
-    let affine_point = solve_uniaxial(law, Kernel::Virial, Stretch::Axial(lz))?;
+    let affine_point = solve_uniaxial(law, kernel, Stretch::Axial(lz))?;
     let rho0 = s.net.rest_lengths().iter().sum::<f64>() / s.area;
     let affine = AffineValues {
         lambda_x: affine_point.lambda_x,
@@ -496,7 +502,7 @@ pub fn network_uniaxial<L: FiberLaw>(
         });
     }
     // The last stretch, checked as the affine problem checks it.
-    let last = solve_uniaxial(law, Kernel::Virial, opts.max)?.stretch;
+    let last = solve_uniaxial(law, opts.kernel, opts.max)?.stretch;
     let s = setup(net)?;
     let n = s.net.nodes().len();
     let reference: Vec<[f64; 2]> = s.net.nodes().to_vec();
@@ -602,8 +608,7 @@ pub fn network_uniaxial<L: FiberLaw>(
         });
         let ev = s.system.evaluate(&s.net, law, &x, false)?;
         let grip: f64 = s.top.iter().map(|&i| ev.gradient[2 * i + 1]).sum();
-        let (mut step, (f, c)) =
-            observe(&s, law, &x, lz_now, opts.bins, ev.energy, grip / s.width)?;
+        let (mut step, (f, c)) = observe(&s, law, &x, lz_now, opts, ev.energy, grip / s.width)?;
         step.iterations = iterations;
         step.factorizations = factorizations;
         step.residual = rep.residual;
