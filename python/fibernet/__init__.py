@@ -15,6 +15,8 @@ Start with a law and a model::
     sweep = model.sweep(200)              # 200 points: float64 arrays
     cell = model.cell(contraction=0.3)    # the cell, fields at 50 radii
     fibernet.limits(eta=[0.01, 0.1, 1.0]).n   # vectorised over laws
+    net = fibernet.generate(width=30, height=30, z=12, seed=1)   # a discrete network
+    model.network_uniaxial(net, max_reduced=0.5, steps=5)["lambda_x"]
 
 Results carry the command line's JSON keys as attributes and as mapping keys
 (``p.nu == p["nu"]``, ``p.to_dict()``). Bad input raises ``fibernet.FiberError``, a
@@ -34,14 +36,18 @@ from ._core import (
     LinearLaw,
     Model,
     NearLock,
+    Network,
     PaperLaw,
     SmallStretchSeries,
     UniaxialPoint,
     __version__,
     far_field,
     figures,
+    generate,
     limits,
+    read_network,
     topics,
+    write_network,
 )
 
 __all__ = [
@@ -56,12 +62,16 @@ __all__ = [
     "LinearLaw",
     "Model",
     "NearLock",
+    "Network",
     "PaperLaw",
     "SmallStretchSeries",
     "UniaxialPoint",
     "__version__",
     "far_field",
     "figures",
+    "generate",
     "limits",
+    "read_network",
     "topics",
+    "write_network",
 ]

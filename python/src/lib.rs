@@ -15,6 +15,7 @@ mod arrays;
 mod errors;
 mod laws;
 mod model;
+mod network;
 mod records;
 
 use arrays::broadcast;
@@ -163,6 +164,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<records::CellPoint>()?;
     m.add_class::<records::CellCurve>()?;
     m.add_class::<records::Figure>()?;
+    m.add_class::<network::PyNetwork>()?;
+    m.add_function(wrap_pyfunction!(network::generate, m)?)?;
+    m.add_function(wrap_pyfunction!(network::read_network, m)?)?;
+    m.add_function(wrap_pyfunction!(network::write_network, m)?)?;
     m.add_function(wrap_pyfunction!(limits, m)?)?;
     m.add_function(wrap_pyfunction!(far_field, m)?)?;
     m.add_function(wrap_pyfunction!(topics, m)?)?;

@@ -136,6 +136,50 @@ impl PyModel {
         }
     }
 
+    /// Uniaxial stretch of the discrete `network` (groups `bottom`/`top`), non-affine, as
+    /// `fibernet network uniaxial`: `steps` equal load steps up to `max_reduced` (default 0.9,
+    /// needs a lock) or `max_stretch`, Newton to `1e-10` of the largest tension at each. Returns
+    /// a dict: `steps` (a list of per-step dicts with the command line's JSON keys, `affine`
+    /// holding the affine model's values at the same stretch with this model's kernel), every
+    /// numeric step key as a float64 column (`lambda_x`, `k`, `nu`, `s`, `rho`, `fb`,
+    /// `grip_force`, `energy`, `gamma`, `iterations`, `residual`, ...), `affine` as a dict of
+    /// columns, and `grip_distance`, `width`, `rho0`, `removed_nodes`. With `positions=True`
+    /// each step dict also holds `positions`, the `(n, 2)` node positions (the network's node
+    /// order; nodes left out of the solve follow the fitted affine map).
+    #[pyo3(signature = (network, max_reduced = None, max_stretch = None, steps = 20, bins = 18, positions = false))]
+    #[allow(clippy::too_many_arguments)]
+    fn network_uniaxial<'py>(
+        &self,
+        py: Python<'py>,
+        network: &crate::network::PyNetwork,
+        max_reduced: Option<f64>,
+        max_stretch: Option<f64>,
+        steps: usize,
+        bins: usize,
+        positions: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let max = match (
+            max_stretch,
+            max_reduced,
+            self.inner.law().eps_star().is_finite(),
+        ) {
+            (Some(_), Some(_), _) => {
+                return Err(argument(
+                    "the argument '--max-reduced <MAX_REDUCED>' cannot be used with '--max-stretch <MAX_STRETCH>'",
+                ));
+            }
+            (Some(l), None, _) => Stretch::Axial(l),
+            (None, Some(x), _) => Stretch::Reduced(x),
+            (None, None, true) => Stretch::Reduced(0.9),
+            (None, None, false) => {
+                return Err(argument(
+                    "--max-stretch is required for a law without a lock (a number > 1)",
+                ));
+            }
+        };
+        crate::network::network_uniaxial(py, self.inner, network, max, steps, bins, positions)
+    }
+
     /// A uniaxial sweep of `n` points from small stretch to the lock, as `fibernet uniaxial
     /// --sweep n`: `lz - 1 = scale X_i`, `X_i = sin^2(pi (i - 1/2)/(2 n))` (denser near both
     /// ends), `scale = max_strain` or `eps*`. Each point continues from the previous one. Returns a

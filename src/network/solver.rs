@@ -142,14 +142,15 @@ const CHORD_START: f64 = 1e-5;
 /// makes the next iteration refactor.
 const CHORD_CONTRACTION: f64 = 0.1;
 
-/// [`minimize`], starting from (and returning in `factor`) a Cholesky factor of a nearby
-/// Hessian: the factor of the previous load step's solution.
+/// [`minimize`], given (and returning in `factor`) a Cholesky factor of a nearby Hessian: the
+/// factor of the previous load step's solution.
 ///
 /// A factorization costs about ten times a solve with it on these matrices (docs/NETWORK.md
-/// §4), so a step may reuse the last factor (a chord step `p = -F^-1 g`, a descent direction
-/// since `F` is positive definite) as long as each such step shrinks the relative residual by
-/// [`CHORD_CONTRACTION`]; otherwise the next iteration factors the Hessian at the current
-/// state (the Newton step). Convergence always ends with a factorization of the true Hessian
+/// §4), so below the relative residual [`CHORD_START`] an iteration reuses the last factor (a
+/// chord step `p = -F^-1 g`, a descent direction since `F` is positive definite) as long as
+/// each such step shrinks the residual by [`CHORD_CONTRACTION`]; otherwise, and always above
+/// [`CHORD_START`], it factors the Hessian at the current state (the Newton step). The factor
+/// passed in is thus used only when the start is already that close (small load steps). Convergence always ends with a factorization of the true Hessian
 /// at the solution (the stability check), which is handed back in `factor`.
 ///
 /// # Errors

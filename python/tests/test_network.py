@@ -1,0 +1,136 @@
+"""Discrete networks from Python: generation and the network file against the command line (the
+same bytes), round trips (file, JSON, pickle), malformed input with the command line's message,
+and `Model.network_uniaxial` against `fibernet network uniaxial --json` to the last bit."""
+
+import json
+import math
+import pickle
+
+import numpy as np
+import pytest
+
+import fibernet
+from conftest import cli, cli_error, cli_json
+
+GEN = dict(width=10.0, height=10.0, z=8.0, seed=3)
+GEN_FLAGS = ["--width", 10, "--height", 10, "--z", 8, "--seed", 3]
+
+
+def test_generate_matches_the_cli_file(tmp_path):
+    path = tmp_path / "net.json"
+    rc, _, err = cli("network", "generate", *GEN_FLAGS, "--out", path)
+    assert rc == 0, err
+    net = fibernet.generate(**GEN)
+    assert net.to_json() == path.read_text()
+    assert net == fibernet.read_network(path)
+    assert net.meta["seed"] == 3 and net.meta["generator"].endswith("/2")
+    stats = cli_json("network", "generate", *GEN_FLAGS)
+    assert net.stats(width=10.0, height=10.0) == stats
+
+
+def test_arrays_shapes_and_dtypes():
+    net = fibernet.generate(**GEN)
+    n, m = len(net), net.fibers.shape[0]
+    assert net.nodes.shape == (n, 2) and net.nodes.dtype == np.float64
+    assert net.fibers.shape == (m, 2) and net.fibers.dtype == np.int64
+    assert net.rest_lengths.shape == (m,) and net.rest_lengths.dtype == np.float64
+    assert set(net.groups) == {"bottom", "top"}
+    assert all(g.dtype == np.int64 for g in net.groups.values())
+    lengths = np.hypot(*(net.nodes[net.fibers[:, 1]] - net.nodes[net.fibers[:, 0]]).T)
+    np.testing.assert_array_equal(lengths, net.rest_lengths)
+
+
+def test_round_trips(tmp_path):
+    net = fibernet.generate(**GEN)
+    path = tmp_path / "a.json"
+    net.write(path)
+    back = fibernet.read_network(path)
+    assert back == net and back.to_json() == net.to_json()
+    fibernet.write_network(back, tmp_path / "b.json")
+    assert (tmp_path / "b.json").read_text() == path.read_text()
+    assert fibernet.Network.from_json(net.to_json()) == net
+    assert pickle.loads(pickle.dumps(net)) == net
+    built = fibernet.Network(
+        net.nodes, net.fibers, net.rest_lengths, {k: list(v) for k, v in net.groups.items()}
+    )
+    np.testing.assert_array_equal(built.nodes, net.nodes)
+    np.testing.assert_array_equal(built.fibers, net.fibers)
+
+
+@pytest.mark.parametrize(
+    "doc",
+    [
+        {"nodes": [[0, 0], [1, 0]], "fibers": [[0, 2]], "groups": {}},
+        {"nodes": [[0, 0], [1, 0]], "fibers": [[0, 1], [1, 0]], "groups": {}},
+        {"nodes": [[0, 0], [0, 0]], "fibers": [[0, 1]], "groups": {}},
+        {"nodes": [[0, 0], [1, 0]], "fibers": [[0, 1]], "groups": {"bottom": [5]}},
+    ],
+)
+def test_malformed_networks_raise_the_cli_message(tmp_path, doc):
+    doc = {"format": "fibernet-network/1", **doc}
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(doc))
+    message = cli_error("network", "uniaxial", "--network", path, "--eta", 0.5, "--eps-star", 0.3)
+    with pytest.raises(fibernet.FiberError) as e:
+        fibernet.read_network(path)
+    assert str(e.value) == message
+    with pytest.raises(fibernet.FiberError) as e:
+        fibernet.Network.from_json(json.dumps(doc))
+    assert str(e.value) == message
+    with pytest.raises(fibernet.FiberError) as e:
+        fibernet.Network(doc["nodes"], doc["fibers"], None, doc["groups"])
+    assert str(e.value) == message
+
+
+def test_constructor_refuses_negative_indices_and_odd_rows():
+    with pytest.raises(fibernet.FiberError, match="node -1"):
+        fibernet.Network([[0, 0], [1, 0]], [[0, -1]])
+    with pytest.raises(fibernet.FiberError, match="pair"):
+        fibernet.Network([[0, 0, 0], [1, 0]], [[0, 1]])
+    with pytest.raises(fibernet.FiberError, match="non-finite|finite"):
+        fibernet.Network([[0, math.nan], [1, 0]], [[0, 1]])
+
+
+@pytest.mark.parametrize("kernel", ["virial", "unit"])
+def test_network_uniaxial_matches_the_cli(tmp_path, kernel):
+    path = tmp_path / "net.json"
+    fibernet.generate(**GEN).write(path)
+    ref = cli_json(
+        "network", "uniaxial", "--network", path, "--eta", 0.05, "--eps-star", 0.3,
+        "--steps", 3, "--max-reduced", 0.5, "--kernel", kernel,
+    )
+    model = fibernet.Model(fibernet.PaperLaw(0.05, 0.3), kernel=kernel)
+    got = model.network_uniaxial(fibernet.read_network(path), max_reduced=0.5, steps=3)
+    assert got["steps"] == ref["steps"]
+    for key in ["grip_distance", "width", "rho0", "removed_nodes"]:
+        assert got[key] == ref[key]
+    for key in ["lambda_x", "k", "nu", "grip_force", "residual", "iterations"]:
+        col = got[key]
+        assert col.dtype == np.float64 and col.shape == (3,)
+        assert list(col) == [s[key] for s in ref["steps"]]
+    assert list(got["affine"]["lambda_x"]) == [s["affine"]["lambda_x"] for s in ref["steps"]]
+
+
+def test_network_uniaxial_errors_and_export(tmp_path):
+    net = fibernet.generate(**GEN)
+    model = fibernet.Model(fibernet.PaperLaw(0.5, math.inf))
+    with pytest.raises(fibernet.FiberError, match="--max-stretch is required"):
+        model.network_uniaxial(net)
+    with pytest.raises(fibernet.FiberError, match="cannot be used with"):
+        model.network_uniaxial(net, max_reduced=0.5, max_stretch=1.1)
+    sweep = model.network_uniaxial(net, max_stretch=1.05, steps=2, positions=True)
+    pos = sweep["steps"][-1]["positions"]
+    vtk = net.to_vtk(model.law, pos, "t")
+    assert vtk.startswith("# vtk DataFile Version 3.0\nt\n")
+    svg = net.to_svg(model.law, pos)
+    assert svg.count("<line ") == net.fibers.shape[0]
+    path = tmp_path / "n.json"
+    net.write(path)
+    vtk_cli = tmp_path / "n.vtk"
+    rc, _, err = cli(
+        "network", "uniaxial", "--network", path, "--eta", 0.5, "--max-stretch", 1.05,
+        "--steps", 2, "--vtk", vtk_cli,
+    )
+    assert rc == 0, err
+    title = "fibernet network uniaxial, lz = " + repr(sweep["steps"][-1]["stretch"])
+    assert net.to_vtk(model.law, pos, title) == vtk_cli.read_text()
