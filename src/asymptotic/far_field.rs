@@ -23,7 +23,7 @@
 //! `O(eps^2)`), and the density excess at `eta = 1`, where its first-order prefactor `-(1-n)`
 //! vanishes, is `rho/rho0 - 1 ~ (n^2 - n + 1 - h) (u/R)^2 ~ R^-4` (MODEL.md §6).
 
-use crate::analytic::far_field::exponent;
+use crate::analytic::far_field::{Curvature, curvature, exponent};
 use crate::error::FiberError;
 use crate::kernel::stress::{Kernel, stress};
 use crate::kinematics::Deformation;
@@ -101,6 +101,29 @@ pub fn far_field_curve<L: FiberLaw>(law: &L, kernel: Kernel) -> Result<FarFieldC
     let beta = d1 - d0;
     let h = -d0 / (beta + 3.0 * n + 2.0);
     Ok(FarFieldCurve { n, h, g0 })
+}
+
+/// The curvature `h` of [`far_field_curve`] from its closed form
+/// ([`crate::analytic::far_field::curvature`]), with the kernel's exponent `p` and the law's
+/// second-order coefficients `tau = d(T/e)/de` (taut) and `d(T/(eta e))/de` (buckled) at `e = 0`,
+/// taken by a dual number. An independent route to the same number as [`far_field_curve`]
+/// (which expands the full kernel instead); `tests/far_field_curvature.rs` compares the two.
+///
+/// # Errors
+/// [`FiberError::EtaOutOfRange`] for a law whose stiffness ratio is outside `(0, 1]`.
+pub fn curvature_closed_form<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+) -> Result<Curvature, FiberError> {
+    let eta = law.stiffness_ratio();
+    let p = match kernel {
+        Kernel::Virial => 1.0,
+        Kernel::Unit => 2.0,
+    };
+    let e = Dual64::new(0.0, 1.0);
+    let tau_taut = law.taut_ratio(e, None).eps;
+    let tau_buckled = law.buckled_ratio(e).eps / eta;
+    curvature(eta, p, tau_taut, tau_buckled)
 }
 
 #[cfg(test)]
