@@ -20,12 +20,13 @@ fn both(eta: f64, eps_star: f64, kernel: Kernel) -> (f64, f64, f64) {
 
 #[test]
 fn closed_form_matches_the_kernel_expansion_at_many_laws() {
-    // 49 etas log-spaced over [1e-12, 1] (and eta = 1 itself), four eps*, both kernels.
+    // 49 etas log-spaced over [1e-12, 1] (and eta = 1 itself), five eps* (down to 1e-12, where
+    // h ~ -1e12), both kernels.
     let mut worst: f64 = 0.0;
     let mut count = 0;
     for i in 0..=48 {
         let eta = 10f64.powf(-12.0 * (1.0 - i as f64 / 48.0));
-        for eps_star in [f64::INFINITY, 10.0, 0.3, 0.05] {
+        for eps_star in [f64::INFINITY, 10.0, 0.3, 0.05, 1e-12] {
             for kernel in KERNELS {
                 let (hc, hd, n) = both(eta, eps_star, kernel);
                 // Relative to the scale of the terms of h: |h| or n/6 (h -> -n/6 as eta -> 0).
@@ -39,7 +40,7 @@ fn closed_form_matches_the_kernel_expansion_at_many_laws() {
             }
         }
     }
-    assert_eq!(count, 49 * 4 * 2);
+    assert_eq!(count, 49 * 5 * 2);
     eprintln!("worst relative difference over {count} laws: {worst:e}");
 }
 

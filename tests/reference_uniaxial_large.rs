@@ -42,7 +42,12 @@ fn large_stretch_points_match_mpmath() {
             p.ln_sigma_zz
         );
     }
-    for (kernel, lz) in [("unit", 1000.0), ("virial", 30.0), ("unit", 100.0), ("virial", 100.0)] {
+    for (kernel, lz) in [
+        ("unit", 1000.0),
+        ("virial", 30.0),
+        ("unit", 100.0),
+        ("virial", 100.0),
+    ] {
         assert!(
             seen.iter().any(|(k, l)| k == kernel && *l == lz),
             "missing case {kernel} lz = {lz} in uniaxial_large_reference.json: {seen:?}"

@@ -97,8 +97,11 @@ impl FarFieldCurve {
 pub fn far_field_curve<L: FiberLaw>(law: &L, kernel: Kernel) -> Result<FarFieldCurve, FiberError> {
     let n = exponent(law.stiffness_ratio())?;
     let (g0, d0) = g_at_zero(law, kernel, n, 0.0)?;
-    let (_, d1) = g_at_zero(law, kernel, n, 1.0)?;
-    let beta = d1 - d0;
+    // G'(0) is affine in h: the slope from a second point at the scale of G_0' (a stiff law,
+    // eps* = 1e-12, has G_0' ~ 1e12, and a unit step would lose the slope to cancellation).
+    let step = d0.abs().max(1.0);
+    let (_, d1) = g_at_zero(law, kernel, n, step)?;
+    let beta = (d1 - d0) / step;
     let h = -d0 / (beta + 3.0 * n + 2.0);
     Ok(FarFieldCurve { n, h, g0 })
 }
