@@ -6,8 +6,9 @@ use super::doc::{Check, Values, num, opaque};
 use crate::analytic::far_field::{
     alpha0_far, decay_prefactors, exponent, far_field_residual, fb_far,
 };
+use crate::analytic::far_field::{curvature_w_taut_closed, curvature_w_total_closed};
 use crate::analytic::small_strain::cone_moduli;
-use crate::asymptotic::far_field::far_field_curve;
+use crate::asymptotic::far_field::{curvature_closed_form, far_field_curve};
 use crate::error::FiberError;
 use crate::kernel::stress::Kernel;
 use crate::law::PaperLaw;
@@ -20,6 +21,9 @@ pub(crate) fn evaluate(law: &PaperLaw, kernel: Kernel) -> Result<Eval, FiberErro
     let [crr, crp, cpp] = cone_moduli(eta, a0);
     let pre = decay_prefactors(eta)?;
     let curve = far_field_curve(law, kernel)?;
+    let closed = curvature_closed_form(law, kernel)?;
+    let w_t_closed = curvature_w_taut_closed(closed.n, closed.alpha0);
+    let w_total = curvature_w_total_closed(closed.n);
     let uc = opaque(0.3_f64).min(0.1 * law.eps_star());
     let opts = CellOptions {
         points: 1,
@@ -51,6 +55,12 @@ pub(crate) fn evaluate(law: &PaperLaw, kernel: Kernel) -> Result<Eval, FiberErro
         .num("p_s", pre.p_s)
         .resid("p_rho", pre.p_rho, 1.0)
         .num("h_curv", curve.h)
+        .num("h_closed", closed.h)
+        .text(
+            "w_tb",
+            format!("`{}`, `{}`", num(closed.w_taut), num(closed.w_buckled)),
+        )
+        .num("w_t_closed", w_t_closed)
         .num("g_zero", curve.g0)
         .resid("g0_plus", curve.g0 + n * (n + 1.0), n * (n + 1.0))
         .num("rho2", n * n - n + 1.0 - curve.h)
@@ -66,6 +76,27 @@ pub(crate) fn evaluate(law: &PaperLaw, kernel: Kernel) -> Result<Eval, FiberErro
     let integ = 1e-9;
     let mut checks = vec![
         Check::abs(
+            r"$h$: closed form (step 13) vs dual numbers (step 12)",
+            closed.h,
+            curve.h,
+            1e-12 * (closed.h.abs() + n / 6.0),
+            r"rounding ($10^{-12}(\lvert h\rvert + n/6)$)",
+        ),
+        Check::abs(
+            r"$w_t$: closed form vs quadrature (step 14)",
+            w_t_closed,
+            closed.w_taut,
+            4e-16 * closed.alpha0 + 1e-15 * closed.w_taut,
+            r"rounding of $3\alpha_0/8$",
+        ),
+        Check::rel(
+            r"$w_t + w_b$: closed form vs quadrature (step 14)",
+            w_total,
+            closed.w_taut + closed.w_buckled,
+            1e-14,
+            "rounding",
+        ),
+        Check::abs(
             r"local exponent at $R/R_c = 10^3$ vs $n + h\varepsilon$",
             n + curve.h * eps,
             le,
@@ -80,7 +111,7 @@ pub(crate) fn evaluate(law: &PaperLaw, kernel: Kernel) -> Result<Eval, FiberErro
             r"$O(\varepsilon^3)$",
         ),
         Check::abs(
-            r"$\rho/\rho_0 - 1$ vs step 13",
+            r"$\rho/\rho_0 - 1$ vs step 17",
             curve.density_excess(eps),
             f.rho_excess[last],
             c * c * c * eps.powi(3) + integ * eps,

@@ -30,7 +30,7 @@ pub(crate) fn evaluate(law: &PaperLaw, kernel: Kernel) -> Result<Eval, FiberErro
     let c_lead = leading_coefficient(es, r, eta);
     if !r.is_finite() || !c_lead.is_finite() || !big_l.powf(2.5).is_finite() {
         return Err(FiberError::Unsupported {
-            what: "the lock topic needs the residue R = eps*^3 and L^(5/2) inside the double \
+            what: "the lock topic needs the residue R* = eps*^3 and L^(5/2) inside the double \
                    range (eps* up to about 5e102)",
         });
     }

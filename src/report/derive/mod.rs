@@ -235,6 +235,29 @@ pub fn derive_checked(
     render(t, &head, &[("", column, eval)])
 }
 
+/// The symbols every topic shares, defined once at the head of each document (`docs/MODEL.md`
+/// §1 to §4 state the model in the same notation).
+const NOTATION: &str = r"**Notation** (every topic; `docs/MODEL.md` §1–§4). A fiber at the reference angle $\alpha$ from
+axis 1 has the direction $\hat n = (\cos\alpha, \sin\alpha)$; the deformation $F = \mathrm{diag}(\lambda_1, \lambda_2)$
+maps it to $m = F\hat n = (\lambda_1\cos\alpha, \lambda_2\sin\alpha)$, with the fiber strain $e = \lvert m\rvert - 1$ and
+the tension $T(e)$ in units of the fiber stiffness $c_0$ (eq:cell_T: $\eta e$ buckled, $e/(1 - e/\varepsilon^\ast)^2$
+taut). Principal strains $\varepsilon_i = \lambda_i - 1$ ($\varepsilon_{11}, \varepsilon_{22}$ at small strain,
+$\varepsilon_r, \varepsilon_\phi$ for the cell), $E_i = \lambda_i^2 - 1$, $J = \lambda_1\lambda_2$. Stresses are in units of
+$\rho_0 c_0$ ($\rho_0$ the fiber length per reference area):
+$\Sigma_{ij} = \frac{1}{J}\frac{2}{\pi}\int_0^{\pi/2} T(e)\,m_im_j\,\lvert m\rvert^{-p}\,d\alpha$, with the kernel exponent
+$p = 1$ (virial kernel) or $p = 2$ (unit kernel), i.e. $\Sigma_{11} = \frac{2}{\pi}\frac{\lambda_1}{\lambda_2}I_{11}$,
+$\Sigma_{22} = \frac{2}{\pi}\frac{\lambda_2}{\lambda_1}I_{22}$ with the reduced integrals
+$I_{11}, I_{22} = \int_0^{\pi/2} T(e)\,\{\cos^2\alpha, \sin^2\alpha\}\,\lvert m\rvert^{-p}\,d\alpha$. The crossover angle
+$\alpha_0$ has $\lvert m(\alpha_0)\rvert = 1$ (taut for $\alpha < \alpha_0$; in the small-strain topics $\alpha_0$ is its
+small-stretch limit $\operatorname{arccot}\sqrt{\nu_c}$, written $\alpha_{0c}$ where both appear, and in the far-field topics
+$\arctan\sqrt n$); $f_b = 1 - 2\alpha_0/\pi$ is the buckled fraction,
+$k = \lambda_1/\lambda_2$ the anisotropy, $S = (k-1)/(k+1)$ the nematic order, $\rho/\rho_0 = 1/J$ the density
+ratio. In uniaxial stretch axis 1 is $z$: $\lambda_z = \lambda_1$, $\lambda_x = \lambda_2$, the Poisson ratio
+$\nu = (1 - \lambda_x)/(\lambda_z - 1)$, the secant modulus $E_{zz} = \Sigma_{zz}/(\lambda_z - 1)$, their small-stretch
+limits $\nu_c$ and $E^0_{zz}$, and the reduced stretch $X = (\lambda_z - 1)/\varepsilon^\ast$.
+
+";
+
 /// Render `t` from the evaluations of one or more laws (`(set name, column head, evaluation)`).
 fn render(t: &Topic, head: &str, evals: &[(&str, String, Eval)]) -> Result<Derivation, FiberError> {
     let mut laws = Vec::new();
@@ -262,6 +285,7 @@ fn render(t: &Topic, head: &str, evals: &[(&str, String, Eval)]) -> Result<Deriv
         t.info.title,
         doc::DIGITS
     );
+    text.push_str(NOTATION);
     text.push_str(body.trim_end());
     text.push('\n');
     Ok(Derivation { text, checks })
