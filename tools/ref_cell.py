@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Independent high-precision reference for the contracting-cell boundary-value problem (SPEC.md 5, 6).
+"""Independent high-precision reference for the contracting-cell boundary-value problem (docs/MODEL.md §5, §6).
 
 Python 3 + mpmath (+ numpy for the float64 Newton Jacobian only).  Run from the repository root:
 
@@ -15,7 +15,7 @@ F = diag(lr, lp), angles a from the radial direction, m = (lr cos a, lp sin a),
 |m|^2 - 1 = er(2+er) cos^2 a + ep(2+ep) sin^2 a (er = lr - 1, ep = lp - 1), e = (|m|^2-1)/(|m|+1).
     Sigma_rr = (2/pi)(lr/lp) int_0^{pi/2} T(e) cos^2 a/|m|^p da,
     Sigma_pp = (2/pi)(lp/lr) int_0^{pi/2} T(e) sin^2 a/|m|^p da,
-p = 1 "virial" (default, SPEC 3), p = 2 "unit".  Equilibrium (eq:cell_ode) in s = ln(R/Rc):
+p = 1 "virial" (default, docs/MODEL.md §3), p = 2 "unit".  Equilibrium (eq:cell_ode) in s = ln(R/Rc):
     (1/lr) dSigma_rr/ds + (Sigma_rr - Sigma_pp)/lp = 0,   ep = u/R,  er = ep + d ep/ds.
 BCs: ep(0) = -uc.  Infinite sheet: Robin condition d ep/ds = -(n+1) ep at s = L = ln R_L, with
 n from tan^2 a0 = n, n^2 = C_pppp(a0)/C_rrrr(a0) (closed-form fourth moments, mpmath findroot;
@@ -82,7 +82,7 @@ Self-checks (asserted): virial stress = energy derivative, Sigma_rr = (dW/dlr)/l
 Sigma_pp = (dW/dlp)/lr, and the analytic partials against central differences (both kernels),
 worst 7.5e-21 relative; the local stress also matches tests/data/stress_reference.json
 (tools/ref_stress.py, independent quadrature) to ~1e-25 (checked during development).
-Asserted checkpoints: n(0.05) = 0.2826; k_c = 1.5187, 1.6419, 1.8205 (virial, SPEC 8);
+Asserted checkpoints: n(0.05) = 0.2826; k_c = 1.5187, 1.6419, 1.8205 (virial, docs/MODEL.md §8);
 lambda_r_c = 1.2743 (virial, material linear); the 11-digit value above; unit kernel:
 lambda_r_c = 1.07 (eta 0.05) and 1.33 (material linear), k_c = 1.52, 1.66, 1.91.  (The paper's
 k(Rc) = 1.53 and 1.90 are lambda_r rounded to 1.07/1.33 divided by 0.7; the unrounded unit-kernel

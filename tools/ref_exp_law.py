@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Independent high-precision reference values for a pluggable fiber law, applied to the
-exponential-stiffening law (SPEC 1-7 with another law):
+exponential-stiffening law (docs/MODEL.md §1-§7 with another law):
 
     taut  e >= 0:  T(e) = e0 (exp(e/e0) - 1),   T'(e) = exp(e/e0)
     buckled e < 0: T(e) = eta e,                T'(e) = eta          (no lock)
@@ -22,12 +22,12 @@ buckled(e) -> (T, T') (mpf in, mpf out, accurate to the working precision; T(0) 
 below depends on the form of T except through these two functions (see make_exp_law).  The
 small-strain stiffness ratio eta_eff = T'(0-)/T'(0+) is read off the functions.
 
-Stress (SPEC 3): F = diag(l1, l2), m = (l1 cos a, l2 sin a), e = |m| - 1 formed as
+Stress (docs/MODEL.md §3): F = diag(l1, l2), m = (l1 cos a, l2 sin a), e = |m| - 1 formed as
 (|m|^2 - 1)/(|m| + 1) with |m|^2 - 1 = e1(2+e1) cos^2 a + e2(2+e2) sin^2 a;
 I11 = int_0^{pi/2} T cos^2 a/|m|^p da, I22 = ... sin^2 a ..., Sigma11 = (2/pi)(l1/l2) I11,
 Sigma22 = (2/pi)(l2/l1) I22, p = 1 virial (default), p = 2 unit kernel; split at the crossover a0.
 
-1. Uniaxial (SPEC 4), lz in {1.01, 1.1, 1.3, 1.6, 2.0} (doubles; e1 = lz - 1 exactly), both
+1. Uniaxial (docs/MODEL.md §4), lz in {1.01, 1.1, 1.3, 1.6, 2.0} (doubles; e1 = lz - 1 exactly), both
    kernels: x = ln lx solves I22 = 0 by safeguarded Newton (dI22/dx integrated alongside,
    differentiation under the integral), stage dps 20 -> dps 40, sign change of I22 asserted
    around the root.  Quadrature: Gauss-Legendre, adaptive in the degree (3 2^(m-1) nodes,
@@ -52,7 +52,7 @@ Sigma22 = (2/pi)(l2/l1) I22, p = 1 virial (default), p = 2 unit kernel; split at
    medium, stiffnesses 1 and eta): ref_limits.py's solver of eq:nu0_transcendental at the same
    double eta (digits reported), and tests/data/limits_reference.json where eta is on its grid
    (that file uses the exact decimal eta, so agreement only to ~1e-16 is expected).
-3. Far field (SPEC 5-6; src/asymptotic/far_field.rs): in s = ln(R/Rc), ep = u/R, er = lr - 1,
+3. Far field (docs/MODEL.md §5-§6; src/asymptotic/far_field.rs): in s = ln(R/Rc), ep = u/R, er = lr - 1,
    d ep/ds = er - ep and
        d er/ds = [-(lr/lp)(Sigma_rr - Sigma_pp) - dSigma_rr/dlp (er - ep)] / dSigma_rr/dlr.
    The decaying solutions lie on the invariant curve er = n eps + h eps^2 + O(eps^3),
@@ -71,7 +71,7 @@ Sigma22 = (2/pi)(l2/l1) I22, p = 1 virial (default), p = 2 unit kernel; split at
    (Lagrange in eps) to eps = 0 -> "h_from_collocation" (digits ~10-13, limited by the
    collocation's absolute accuracy ~1e-26 divided by eps^2).
    Also asserted: G_A'(0) at h = 2 equals G_0'(0) + 2 beta (affinity).
-4. Contracting cell (SPEC 5), virial: tools/ref_cell.py's Chebyshev-Lobatto collocation in
+4. Contracting cell (docs/MODEL.md §5), virial: tools/ref_cell.py's Chebyshev-Lobatto collocation in
    s = ln(R/Rc) (Newton on all nodal ep at dps 30, float64 Jacobian, mp residual; Robin far-field
    condition d ep/ds = -(n+1) ep at R_L), with ref_cell's Law replaced by the pluggable law.
    Infinite sheet, uc in {0.05, 0.2}: primary N = 192, R_L = 1e10, 48 Gauss nodes/side;
@@ -590,7 +590,7 @@ SCHEMA = {
     'laws[]': 'one entry per (eta, e0); eta, e0 are the IEEE doubles of the law',
     'laws[].uniaxial[]': 'kernel (virial p=1 | unit p=2), lz (double), e1 = lz - 1 (exact), '
                          'lambda_x (root of Sigma_xx = 0, 0 < lx < 1), ln_lambda_x, '
-                         'nu = (1 - lx)/(lz - 1), sigma_zz = Sigma_zz (SPEC 3 normalization), '
+                         'nu = (1 - lx)/(lz - 1), sigma_zz = Sigma_zz (MODEL.md §3 normalization), '
                          'k = lz/lx, alpha0 = crossover angle, digits (dps 40 vs dps 60, other '
                          'nodes), digits_crosscheck_ref_cell (stress at the root by ref_cell.local_stress)',
     'laws[].series': 'virial; nu[k] = nu_k, k = 0..4 (nu = sum nu_k (lz-1)^k, nu_0 = nu_c); '

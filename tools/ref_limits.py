@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Independent high-precision reference values for the small-strain, far-field and
-small-stretch limits of the fiber-network model (SPEC.md sections 4, 6, 7).
+small-stretch limits of the fiber-network model (docs/MODEL.md §4, §6, §7).
 
 Writes tests/data/limits_reference.json.  Run from the repository root:
 
@@ -21,7 +21,7 @@ a numerical quadrature of its defining integrand, split at the crossover angle a
      Validation (a): the linearised Sigma_xx written directly as the split integral
          int_0^a0 (cos^2 - nu sin^2) sin^2 + eta int_a0^{pi/2} (cos^2 - nu sin^2) sin^2,
      tanh-sinh quadrature, 20 more digits.
-     Validation (b): the full finite-strain uniaxial problem (section 4 of SPEC) solved
+     Validation (b): the full finite-strain uniaxial problem (docs/MODEL.md §4) solved
      at lz - 1 = 1e-12, 1e-13, 1e-14, 1e-15 (dps 60) for eps* = 0.3 and eps* = inf,
      cubic Richardson (Lagrange) extrapolation to lz - 1 = 0.  Must agree with nu_c and
      must not depend on eps*.
@@ -60,7 +60,7 @@ Extra diagnostics (also asserted):
      hand-derived 1/(sqrt(3) pi), -4/(3 pi), sqrt(3)/(6 pi) - 1/9.
    * eta -> 0: nu_c = X^-2 [1 - (8/21) X^2 + (4/21) X^4 - (2/5) eta + ...],
      X^5 = 45 pi eta/32, and n = Y^2 [1 + (2/7) Y^2 - (65/147) Y^4 + (2/5) eta + ...],
-     Y^5 = 15 pi eta/64 (NB: not (3 pi eta/16)^(2/5) as SPEC section 7 says; the ratio
+     Y^5 = 15 pi eta/64 (NB: not (3 pi eta/16)^(2/5) as an earlier statement of the model said; the ratio
      tends to (5/4)^(2/5)).  Checked from eta = 1e-2..1e-10 and 1e-20..1e-40.
    * order-1 series probe ("series_order1_probe"): nu_1 = 0 for eps* = inf at every eta
      tried (0.05, 0.5, 1), and nu_1 eps*, (e_zz_1 - e_zz_1(inf)) eps* do not depend on
@@ -495,7 +495,7 @@ def fits(small, near1):
         for ent in small:
             eta, nu, n = ent['_mp']
             X2 = (45 * mp.pi * eta / 32) ** (mp.mpf(2) / 5)   # nu_c ~ 1/X2
-            Y2s = (3 * mp.pi * eta / 16) ** (mp.mpf(2) / 5)   # law quoted in SPEC
+            Y2s = (3 * mp.pi * eta / 16) ** (mp.mpf(2) / 5)   # law quoted in an earlier statement of the model
             Y2 = (15 * mp.pi * eta / 64) ** (mp.mpf(2) / 5)   # law derived here
             rows.append((eta, nu * X2 - 1, n / Y2s - 1, n / Y2 - 1, X2, Y2))
         slopes = []
@@ -508,7 +508,7 @@ def fits(small, near1):
             log('   %-7.0e %s %s %s %s %s' % (float(r[0]), mp.nstr(r[1], 12), mp.nstr(r[2], 12),
                                              mp.nstr(r[3], 12), mp.nstr(r[1] / r[4], 12),
                                              mp.nstr(r[3] / r[5], 12)))
-        log('   local log-log slopes (eta, nu-corr, n-corr[SPEC law], n-corr[derived law]):')
+        log('   local log-log slopes (eta, nu-corr, n-corr[(3 pi eta/16)^(2/5) law], n-corr[derived law]):')
         for sl in slopes:
             log('   %-7.0e %.6f %.6f %.6f' % sl)
         c_nu = (rows[-1][1] / rows[-1][4])
@@ -708,7 +708,7 @@ def tiny_eta_coeffs():
                 'summary': 'nu_c = X^-2 [1 - (8/21) X^2 + (4/21) X^4 - (2/5) eta + ...], '
                            'n = Y^2 [1 + (2/7) Y^2 - (65/147) Y^4 + (2/5) eta + ...], '
                            'X^5 = 45 pi eta/32, Y^5 = 15 pi eta/64 '
-                           '(the SPEC law (3 pi eta/16)^(2/5) for n is off by the factor '
+                           '(the law (3 pi eta/16)^(2/5) for n is off by the factor '
                            '(5/4)^(2/5))'}
 
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Independent high-precision reference for the near-lock law of uniaxial stretch (SPEC 4, 7):
+"""Independent high-precision reference for the near-lock law of uniaxial stretch (docs/MODEL.md §4, §7):
 
     ln lambda_x = -C delta^(-1/2) + D + o(1),   delta = 1 + eps* - lz -> 0,
     C = pi eps*^3 / (sqrt(2) eta (1 + eps*)^(3/2)).

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""High-precision reference values for the affine fiber-network stress (SPEC.md sections 1-4).
+"""High-precision reference values for the affine fiber-network stress (docs/MODEL.md §1-§4).
 
 Independent of the Rust code: Python 3 + mpmath only.  Run from the repository root:
 
