@@ -183,3 +183,27 @@ pub fn not_nan(x: f64, at: &'static str) -> Result<f64, FiberError> {
         Ok(x)
     }
 }
+
+/// A number as `%.6g` would print it, for the reasons inside errors (a load of `1e300` is not a
+/// 301-digit decimal). The same rule as the command line's messages.
+pub(crate) fn g6(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let e = x.abs().log10().floor() as i32;
+    let trim = |t: &str| -> String {
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t.to_string()
+        }
+    };
+    if (-4..6).contains(&e) {
+        let decimals = (5 - e).max(0) as usize;
+        trim(&format!("{x:.decimals$}"))
+    } else {
+        let t = format!("{x:.5e}");
+        let (m, ex) = t.split_once('e').unwrap_or((&t, "0"));
+        format!("{}e{ex}", trim(m))
+    }
+}

@@ -239,7 +239,7 @@ impl<L: FiberLaw + Clone> Model<L> {
             // The coefficients grow like nu_c^(k+1): for a tiny eta they overflow a double.
             return Err(FiberError::OutOfRange {
                 name: "order",
-                range: "orders whose coefficients (growing like nu_c^(k+1)) stay in double range for this eta",
+                range: "the orders whose coefficients stay finite (they grow like nu_c^(k+1) and overflow a double at this eta)",
                 value: order as f64,
             });
         }

@@ -60,9 +60,14 @@ pub(super) fn solve_infinite<L: FiberLaw>(
         }
         let reason = match last_load {
             CellLoad::Traction(t) => {
-                format!("the traction {t} is not reached before the cell boundary collapses")
+                format!(
+                    "the traction {} is not reached before the cell boundary collapses",
+                    crate::error::g6(t)
+                )
             }
-            CellLoad::Contraction(u) => format!("the contraction {u} is not reached"),
+            CellLoad::Contraction(u) => {
+                format!("the contraction {} is not reached", crate::error::g6(u))
+            }
         };
         return Err(FiberError::NoConvergence {
             solver: "cell",

@@ -39,6 +39,13 @@ pub(crate) fn evaluate(law: &PaperLaw, kernel: Kernel) -> Result<Eval, FiberErro
                    resolve for the comparison",
         });
     }
+    if es * (1.0 - g / 100.0) > crate::kinematics::MAX_STRAIN {
+        return Err(FiberError::Unsupported {
+            what: "the near-lock cross-check solves uniaxial points near the lock, which needs a \
+                   lock strain eps* of at most 1e15 (above it the buckled cone |cos a| < 1/lz is \
+                   narrower than the double resolution of the angle)",
+        });
+    }
     let mut pts = Vec::new();
     for gap in [g, g / 100.0] {
         let p = solve_uniaxial(law, kernel, Stretch::Reduced(1.0 - gap))?;
