@@ -474,6 +474,35 @@ fn argument_errors_are_one_line_and_name_the_argument() {
             ],
             &["--points"],
         ),
+        // A load that is not reached is named like %.6g (it printed 1e300 as a 301-digit decimal).
+        (
+            &[
+                "cell",
+                "--eta",
+                "0.5",
+                "--eps-star",
+                "0.3",
+                "--traction",
+                "1e300",
+                "--points",
+                "1",
+            ],
+            &["the traction 1e300 is not reached"],
+        ),
+        (
+            &[
+                "cell",
+                "--eta",
+                "0.5",
+                "--eps-star",
+                "0.3",
+                "--curve",
+                "5",
+                "--max-contraction",
+                "0.999999",
+            ],
+            &["the contraction 0.999999 is not reached"],
+        ),
     ];
     for (args, words) in cases {
         let (code, out, err) = run(args);

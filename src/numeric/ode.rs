@@ -100,7 +100,7 @@ pub enum OdeEnd {
 /// The step budget of one integration. The cell's flows take at most a few hundred steps
 /// (about 400 for a disc of radius `1e12`); an integration that needs more is near a
 /// singularity it cannot resolve in time, and is refused within a fraction of a second instead.
-pub const MAX_STEPS: u32 = 1500;
+pub const MAX_STEPS: u32 = 800;
 
 /// Integrate `dy/ds = f(y)` from `(s0, y0)` toward `s1` (either direction), returning every
 /// accepted step and how the integration ended.
@@ -162,7 +162,7 @@ pub fn integrate<R: OdeRhs<N>, const N: usize>(
             // problem is out of reach at this tolerance, and the whole solve is refused.
             return Err(FiberError::Unsupported {
                 what: "a solution that the ODE integrator cannot follow within its step budget \
-                       (MAX_STEPS = 1500): a deformation too extreme at the tolerance, such as a \
+                       (MAX_STEPS = 800): a deformation too extreme at the tolerance, such as a \
                        hoop stretch near 0 at the cell",
             });
         }
