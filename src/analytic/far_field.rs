@@ -15,7 +15,7 @@
 //! `rho/rho0 - 1 ~ -(1-n) u/R`; the far-field buckled fraction is `1 - (2/pi) atan(sqrt n)`.
 //!
 //! **Second order: the curvature `h`** of the invariant curve `eps_r = n eps + h eps^2`
-//! (`eps = -eps_phi = |u|/R`; `crate::asymptotic::far_field`, which computes it from the full
+//! (`eps = -eps_phi = |u|/R`; `far_field_curve` of the asymptotic layer, which computes it from the full
 //! kernel by dual numbers) in closed form, [`curvature`]:
 //!
 //! ```text
