@@ -9,7 +9,8 @@
 //! Laws provided: [`PaperLaw`] (buckling ratio `eta` and strain stiffening toward `eps*`; with
 //! `eps* = inf` it is the bilinear law, with `eta = 1` as well the material-linear one) and
 //! [`LinearLaw`] (the material-linear reference as a type of its own, which shows how other laws
-//! plug in).
+//! plug in), and [`SaenopyLaw`] (saenopy's semi-affine fiber material: exponential buckling,
+//! a linear range, exponential stiffening). [`Law`] and [`AnyLaw`] choose among them at run time.
 
 use crate::Number;
 use crate::error::FiberError;
@@ -91,6 +92,22 @@ pub trait FiberLaw {
     {
         let _ = factor;
         None
+    }
+
+    /// A strain `e_s > 0` on the taut branch at which the law changes form (its stiffness has a
+    /// kink there, its tension a jump in curvature), if any. The stress integrals split at the
+    /// fiber direction with that strain, as they split at the crossover, so that every piece is
+    /// smooth. `None` (the default) for a law that is smooth on the whole taut branch.
+    fn taut_kink(&self) -> Option<f64> {
+        None
+    }
+
+    /// Whether the stress integrals must refine their panels adaptively for this law (a law with
+    /// exponential layers in strain, narrower than the fixed rules resolve, such as
+    /// [`SaenopyLaw`]). `false` (the default) keeps the fixed, mapped rules that the paper's law
+    /// was tuned on.
+    fn adaptive_quadrature(&self) -> bool {
+        false
     }
 
     /// Tension on the taut branch, `e >= 0`: `e` times [`FiberLaw::taut_ratio`].
@@ -333,6 +350,235 @@ impl FiberLaw for LinearLaw {
     }
 }
 
+/// `sum_{j>=0} x^j/(j + m)!` by Horner, for `|x| <= 1/2` (26 terms reach far below the double
+/// rounding): `m = 1` is `expm1(x)/x`, `m = 2` is `(expm1(x) - x)/x^2`, both regular at `x = 0`
+/// (a `Taylor` argument of value zero gets its derivatives there).
+fn exp_series<D: Number>(x: D, m: usize) -> D {
+    let mut fact = 1.0f64;
+    for j in 1..=m {
+        fact *= j as f64;
+    }
+    let mut coef = [0.0f64; 26];
+    for (j, c) in coef.iter_mut().enumerate() {
+        if j > 0 {
+            fact *= (j + m) as f64;
+        }
+        *c = 1.0 / fact;
+    }
+    let mut acc = D::zero();
+    for c in coef.iter().rev() {
+        acc = acc * x + *c;
+    }
+    acc
+}
+
+/// `expm1(x)/x`, regular at `x = 0`.
+fn expm1_over_x<D: Number>(x: D) -> D {
+    if x.re().abs() <= 0.5 {
+        exp_series(x, 1)
+    } else {
+        x.exp_m1() / x
+    }
+}
+
+/// `expm1(x) - x`, without cancellation at small `x`.
+fn expm1_minus_x<D: Number>(x: D) -> D {
+    if x.re().abs() <= 0.5 {
+        x * x * exp_series(x, 2)
+    } else {
+        x.exp_m1() - x
+    }
+}
+
+/// saenopy's semi-affine fiber material (`saenopy.materials.SemiAffineFiberMaterial`): a
+/// stiffness `c(e) = k exp(e/d0)` for `e < 0` (buckling), `k` for `0 <= e < lambda_s`, and
+/// `k exp((e - lambda_s)/d_s)` for `e >= lambda_s` (strain stiffening); the tension is the integral
+/// of the stiffness from `e = 0` and the energy the integral of the tension:
+///
+/// ```text
+/// T = k d0 (exp(e/d0) - 1)                          e < 0
+/// T = k e                                           0 <= e < lambda_s
+/// T = k lambda_s + k d_s (exp((e - lambda_s)/d_s) - 1)   e >= lambda_s
+/// U = k d0^2 (exp(e/d0) - 1 - e/d0),   k e^2/2,
+///     k lambda_s^2/2 + k lambda_s (e - lambda_s) + k d_s^2 (exp(u) - 1 - u),  u = (e - lambda_s)/d_s.
+/// ```
+///
+/// `d0` absent: linear compression (`c = k` for `e < 0`); `lambda_s`, `d_s` absent: no
+/// stiffening. As in saenopy, the stiffening needs both. The law has no lock; its small-strain
+/// stiffnesses are both `k`, so its buckling ratio `eta = c(0-)/c(0+)` is 1 and its small-strain
+/// closed forms are the material-linear ones (times `k`). Stresses are in units of the fiber
+/// density (`k` carries the stiffness).
+///
+/// ```
+/// use fibernet::{FiberLaw, SaenopyLaw};
+/// // saenopy's documented collagen parameters.
+/// let law = SaenopyLaw::new(1645.0, Some(0.0008), Some(0.0075), Some(0.033)).unwrap();
+/// approx::assert_relative_eq!(law.taut_tension(0.005), 1645.0 * 0.005, max_relative = 1e-15);
+/// // Deep in compression a fiber holds the constant force -k d0.
+/// approx::assert_relative_eq!(law.buckled_tension(-0.5), -1645.0 * 0.0008, max_relative = 1e-15);
+/// assert!(SaenopyLaw::new(-1.0, None, None, None).is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct SaenopyLaw {
+    k: f64,
+    d0: Option<f64>,
+    lambda_s: Option<f64>,
+    ds: Option<f64>,
+}
+
+impl SaenopyLaw {
+    /// The law with linear stiffness `k > 0`, buckling decay `d0 > 0` (`None`: linear
+    /// compression) and the stiffening onset `lambda_s >= 0` with its scale `ds > 0` (both or
+    /// neither; `None`: no stiffening).
+    ///
+    /// # Errors
+    /// [`FiberError::OutOfRange`] naming `k`, `d0`, `lambda_s` or `ds` when it is NaN, infinite or
+    /// out of its range, when only one of `lambda_s`, `ds` is given, or when the stiffening
+    /// overflows a double at unit strain (`(1 - lambda_s)/ds` above 700, or `k` so large that the
+    /// tension at unit strain does).
+    pub fn new(
+        k: f64,
+        d0: Option<f64>,
+        lambda_s: Option<f64>,
+        ds: Option<f64>,
+    ) -> Result<Self, FiberError> {
+        let bad = |name, range, value| Err(FiberError::OutOfRange { name, range, value });
+        if !(k.is_finite() && k > 0.0) {
+            return bad("k", "(0, inf): the linear fiber stiffness", k);
+        }
+        if let Some(d) = d0
+            && !(d.is_finite() && d > 0.0)
+        {
+            return bad("d0", "(0, inf), or omitted for linear compression", d);
+        }
+        match (lambda_s, ds) {
+            (Some(l), _) if !(l.is_finite() && l >= 0.0) => {
+                return bad("lambda_s", "[0, inf), given together with ds", l);
+            }
+            (_, Some(d)) if !(d.is_finite() && d > 0.0) => {
+                return bad("ds", "(0, inf), given together with lambda_s", d);
+            }
+            (Some(l), None) => {
+                return bad("ds", "(0, inf): lambda_s needs ds (or omit both)", l);
+            }
+            (None, Some(d)) => {
+                return bad("lambda_s", "[0, inf): ds needs lambda_s (or omit both)", d);
+            }
+            (Some(l), Some(d)) if (1.0 - l) / d > 700.0 => {
+                return bad(
+                    "ds",
+                    "(0, inf) with (1 - lambda_s)/ds <= 700 (the stiffening exp((e - lambda_s)/ds) must stay a double up to unit strain)",
+                    d,
+                );
+            }
+            _ => {}
+        }
+        let law = Self {
+            k,
+            d0,
+            lambda_s,
+            ds,
+        };
+        let t1 = law.taut_tension(1.0f64);
+        let u1 = law.energy(1.0f64);
+        if !(t1.is_finite() && u1.is_finite()) {
+            return bad(
+                "k",
+                "(0, inf) with the tension and energy at unit strain finite doubles",
+                k,
+            );
+        }
+        Ok(law)
+    }
+
+    /// The linear stiffness `k`.
+    pub fn k(&self) -> f64 {
+        self.k
+    }
+
+    /// The buckling decay strain `d0` (`None`: linear compression).
+    pub fn d0(&self) -> Option<f64> {
+        self.d0
+    }
+
+    /// The strain `lambda_s` at which stiffening starts (`None`: no stiffening).
+    pub fn lambda_s(&self) -> Option<f64> {
+        self.lambda_s
+    }
+
+    /// The stiffening strain scale `d_s` (`None`: no stiffening).
+    pub fn ds(&self) -> Option<f64> {
+        self.ds
+    }
+
+    fn stiffening(&self) -> Option<(f64, f64)> {
+        self.lambda_s.zip(self.ds)
+    }
+}
+
+impl FiberLaw for SaenopyLaw {
+    fn taut_ratio<D: Number>(&self, e: D, _gap: Option<D>) -> D {
+        match self.stiffening() {
+            Some((ls, ds)) if e.re() >= ls => {
+                // T/e = k (lambda_s + ds expm1(u))/e; at lambda_s = 0 this is k expm1(e/ds)/(e/ds).
+                if ls == 0.0 {
+                    return expm1_over_x(e / ds) * self.k;
+                }
+                let u = (e - ls) / ds;
+                (u.exp_m1() * ds + ls) / e * self.k
+            }
+            _ => D::from(self.k),
+        }
+    }
+
+    fn buckled_ratio<D: Number>(&self, e: D) -> D {
+        match self.d0 {
+            // T/e = k d0 expm1(e/d0)/e = k expm1(x)/x, x = e/d0.
+            Some(d0) => expm1_over_x(e / d0) * self.k,
+            None => D::from(self.k),
+        }
+    }
+
+    fn energy<D: Number>(&self, e: D) -> D {
+        if e.re() < 0.0 {
+            return match self.d0 {
+                Some(d0) => expm1_minus_x(e / d0) * (self.k * d0 * d0),
+                None => e * e * (0.5 * self.k),
+            };
+        }
+        match self.stiffening() {
+            Some((ls, ds)) if e.re() >= ls => {
+                let u = (e - ls) / ds;
+                ((e - ls) * ls + 0.5 * ls * ls) * self.k + expm1_minus_x(u) * (self.k * ds * ds)
+            }
+            _ => e * e * (0.5 * self.k),
+        }
+    }
+
+    fn taut_kink(&self) -> Option<f64> {
+        self.stiffening().map(|(ls, _)| ls).filter(|&ls| ls > 0.0)
+    }
+
+    fn adaptive_quadrature(&self) -> bool {
+        self.d0.is_some() || self.stiffening().is_some()
+    }
+
+    fn buckled_linear_stiffness(&self) -> Option<f64> {
+        self.d0.is_none().then_some(self.k)
+    }
+
+    fn rescaled(&self, factor: f64) -> Option<Self> {
+        // f T(e/f): every strain scale (d0, lambda_s, ds) times f, k unchanged.
+        Self::new(
+            self.k,
+            self.d0.map(|d| d * factor),
+            self.lambda_s.map(|l| l * factor),
+            self.ds.map(|d| d * factor),
+        )
+        .ok()
+    }
+}
+
 /// The provided laws, selectable at run time (the command line and the bindings build one from
 /// their arguments). It is itself a [`FiberLaw`] that forwards to the law it holds.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -398,6 +644,101 @@ impl FiberLaw for Law {
         match self {
             Law::Paper(l) => l.rescaled(factor).map(Law::Paper),
             Law::Linear(l) => l.rescaled(factor).map(Law::Linear),
+        }
+    }
+}
+
+/// Every provided law, selectable at run time: those of [`Law`] and [`SaenopyLaw`]. The command
+/// line builds its models on this enum. ([`Law`] keeps its two variants, so that code matching on
+/// it exhaustively, such as the Python bindings, keeps compiling.)
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[serde(tag = "law", rename_all = "snake_case")]
+pub enum AnyLaw {
+    /// [`PaperLaw`].
+    Paper(PaperLaw),
+    /// [`LinearLaw`].
+    Linear(LinearLaw),
+    /// [`SaenopyLaw`].
+    Saenopy(SaenopyLaw),
+}
+
+impl AnyLaw {
+    /// Buckling ratio `c(0-)/c(0+)` ([`FiberLaw::stiffness_ratio`]).
+    pub fn eta(&self) -> f64 {
+        self.stiffness_ratio()
+    }
+    /// Limiting strain (`inf` without a lock).
+    pub fn eps_star(&self) -> f64 {
+        self.lock_strain().unwrap_or(f64::INFINITY)
+    }
+}
+
+impl From<Law> for AnyLaw {
+    fn from(l: Law) -> Self {
+        match l {
+            Law::Paper(l) => AnyLaw::Paper(l),
+            Law::Linear(l) => AnyLaw::Linear(l),
+        }
+    }
+}
+
+impl From<PaperLaw> for AnyLaw {
+    fn from(l: PaperLaw) -> Self {
+        AnyLaw::Paper(l)
+    }
+}
+
+impl From<LinearLaw> for AnyLaw {
+    fn from(l: LinearLaw) -> Self {
+        AnyLaw::Linear(l)
+    }
+}
+
+impl From<SaenopyLaw> for AnyLaw {
+    fn from(l: SaenopyLaw) -> Self {
+        AnyLaw::Saenopy(l)
+    }
+}
+
+macro_rules! forward_any {
+    ($self:ident, $l:ident => $e:expr) => {
+        match $self {
+            AnyLaw::Paper($l) => $e,
+            AnyLaw::Linear($l) => $e,
+            AnyLaw::Saenopy($l) => $e,
+        }
+    };
+}
+
+impl FiberLaw for AnyLaw {
+    #[inline]
+    fn taut_ratio<D: Number>(&self, e: D, gap: Option<D>) -> D {
+        forward_any!(self, l => l.taut_ratio(e, gap))
+    }
+    #[inline]
+    fn buckled_ratio<D: Number>(&self, e: D) -> D {
+        forward_any!(self, l => l.buckled_ratio(e))
+    }
+    fn energy<D: Number>(&self, e: D) -> D {
+        forward_any!(self, l => l.energy(e))
+    }
+    fn lock(&self) -> Option<Lock> {
+        forward_any!(self, l => l.lock())
+    }
+    fn buckled_linear_stiffness(&self) -> Option<f64> {
+        forward_any!(self, l => l.buckled_linear_stiffness())
+    }
+    fn taut_kink(&self) -> Option<f64> {
+        forward_any!(self, l => l.taut_kink())
+    }
+    fn adaptive_quadrature(&self) -> bool {
+        forward_any!(self, l => l.adaptive_quadrature())
+    }
+    fn rescaled(&self, factor: f64) -> Option<Self> {
+        match self {
+            AnyLaw::Paper(l) => l.rescaled(factor).map(AnyLaw::Paper),
+            AnyLaw::Linear(l) => l.rescaled(factor).map(AnyLaw::Linear),
+            AnyLaw::Saenopy(l) => l.rescaled(factor).map(AnyLaw::Saenopy),
         }
     }
 }

@@ -60,7 +60,7 @@ pub use asymptotic::series::SmallStretchSeries;
 pub use error::FiberError;
 pub use kernel::Kernel;
 pub use kinematics::Deformation;
-pub use law::{FiberLaw, Law, LinearLaw, Lock, PaperLaw};
+pub use law::{AnyLaw, FiberLaw, Law, LinearLaw, Lock, PaperLaw, SaenopyLaw};
 pub use model::{Cell, CellLoad, CellOptions, Model, Outer, Stretch, SweepOptions};
 pub use observables::Observables;
 pub use problems::cell::{CellFields, CellPoint, CellSolution};

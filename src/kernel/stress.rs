@@ -38,6 +38,7 @@ use crate::Number;
 use crate::error::FiberError;
 use crate::kinematics::Deformation;
 use crate::law::FiberLaw;
+use crate::numeric::adaptive;
 use crate::numeric::quadrature::{carlson_rd, gauss_legendre};
 use num_dual::DualSVec64;
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_2};
@@ -171,6 +172,16 @@ pub fn energy_density<L: FiberLaw, D: Number>(
         *def
     };
     let a0 = d.crossover();
+    if law.adaptive_quadrature() {
+        let breaks = angle_breaks(law, &d, a0);
+        let [w] = adaptive::integrate(&breaks, ADAPTIVE_RTOL, &mut |a: D| {
+            let (s, c) = a.sin_cos();
+            let big = (d.b1 * c * c + d.b2 * s * s) * d.s;
+            let m = (big + 1.0).sqrt();
+            [law.energy(big / (m + 1.0))]
+        })?;
+        return Ok(w * FRAC_2_PI);
+    }
     let rule = gauss_legendre(64);
     let mut w = D::zero();
     let mut side = |lo: D, hi: D| {
@@ -196,12 +207,71 @@ fn reduced_integrals_ordered<L: FiberLaw, D: Number>(
     def: &Deformation<D>,
 ) -> Result<ReducedIntegrals<D>, FiberError> {
     let a0 = def.crossover();
+    if law.adaptive_quadrature() {
+        return reduced_integrals_adaptive(law, kernel, def, a0);
+    }
     let (t11, t22) = taut_side(law, kernel, def, a0);
     let (b11, b22) = buckled_side(law, kernel, def, a0)?;
     Ok(ReducedIntegrals {
         i11: t11 + b11,
         i22: t22 + b22,
     })
+}
+
+/// Relative accuracy of the adaptive path (laws with [`FiberLaw::adaptive_quadrature`]).
+pub(crate) const ADAPTIVE_RTOL: f64 = 1e-14;
+
+/// The breakpoints in the reference angle of an ordered deformation (`l1 >= l2`): `0`, the
+/// angle where the strain is the law's taut kink (if it is on the taut side), `a0`, `pi/2`.
+fn angle_breaks<L: FiberLaw, D: Number>(law: &L, def: &Deformation<D>, a0: D) -> Vec<D> {
+    let mut breaks = vec![D::zero()];
+    if let Some(es) = law.taut_kink() {
+        // |m| = 1 + es at tan^2 a = (E1 - Es)/(Es - E2), E_i = l_i^2 - 1, Es = es (2 + es).
+        let big_s = es * (2.0 + es);
+        let (e1, e2) = (def.b1 * def.s, def.b2 * def.s);
+        if e2.re() < big_s && big_s < e1.re() {
+            let a_s = (e1 - big_s).sqrt().atan2((-e2 + big_s).sqrt());
+            if a_s.re() < a0.re() {
+                breaks.push(a_s);
+            }
+        }
+    }
+    breaks.push(a0);
+    breaks.push(D::from(FRAC_PI_2));
+    breaks
+}
+
+/// The reduced integrals by adaptive panels (a law with exponential layers), split at the
+/// crossover and at the law's taut kink.
+fn reduced_integrals_adaptive<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    def: &Deformation<D>,
+    a0: D,
+) -> Result<ReducedIntegrals<D>, FiberError> {
+    let breaks = angle_breaks(law, def, a0);
+    let a0r = a0.re();
+    let [i11, i22] = adaptive::integrate(&breaks, ADAPTIVE_RTOL, &mut |a: D| {
+        let (sn, cs) = a.sin_cos();
+        let (c2, s2) = (cs * cs, sn * sn);
+        let bb = def.b1 * c2 + def.b2 * s2;
+        let mm = bb * def.s + 1.0;
+        let m = mm.sqrt();
+        let phi = bb / (m + 1.0);
+        let e = def.s * phi;
+        // The side decides the branch, not the sign of a rounded strain.
+        let t = if a.re() < a0r || (a.re() == a0r && a0r == FRAC_PI_2) {
+            phi * law.taut_ratio(e, None)
+        } else {
+            phi * law.buckled_ratio(e)
+        };
+        let f = match kernel {
+            Kernel::Virial => t / m,
+            Kernel::Unit => t / mm,
+        };
+        [f * c2, f * s2]
+    })?;
+    Ok(ReducedIntegrals { i11, i22 })
 }
 
 /// Parameters of an integration variable over `[0, len]` in which a layer of scale `c` at `0` is

@@ -1,0 +1,301 @@
+//! The orientation averages over the unit sphere (three dimensions; MODEL.md §10, NUMERICS.md
+//! "Three dimensions").
+//!
+//! Fiber directions `n` are isotropic on the unit sphere. In the principal frame of `F^T F`, with
+//! principal stretches `l_i` and strains `e_i = l_i - 1`, `m = F n` has
+//! `|m|^2 = sum_i l_i^2 n_i^2`, the fiber strain is `e = |m| - 1`, and the averages
+//! (`<.> = (1/4 pi) int dOmega`) this module computes are
+//!
+//! ```text
+//! W   = <U(e)>                       (energy per reference volume, units rho0 c0)
+//! I_i = <T(e) n_i^2 / |m|^p>         (p = 1 virial, p = 2 unit kernel)
+//! fb  = <[e < 0]>                    (buckled fraction)
+//! ```
+//!
+//! from which the principal Cauchy stresses are `sigma_i = l_i^2 I_i / J` and, for the virial
+//! kernel, `dW/dl_i = l_i I_i` (the second Piola–Kirchhoff stress is `Q diag(I_i) Q^T`).
+//!
+//! **Axisymmetric** (`l_b = l_c`, the axis `a`): with `c = cos theta` from the axis,
+//! `|m|^2 - 1 = E_t + (E_a - E_t) c^2`, `E_i = l_i^2 - 1 = e_i (2 + e_i)` (no cancellation at
+//! small strain), and `<.> = int_0^1 dc`: one integral, split at the crossover cone
+//! `c0^2 = -E_t/(E_a - E_t)` (a kink of the integrand) and at the cone where the strain is the
+//! law's taut kink, each piece by adaptive Gauss–Legendre panels (`numeric::adaptive`), which
+//! also resolve the lock's double pole near `c = 1` and the layer of width `l_t/l_a` at `c = 0`.
+//!
+//! **General** (three distinct stretches): with `n = (c, s cos phi, s sin phi)` about axis `a`,
+//! `|m|^2 = l_a^2 c^2 + l_phi^2 (1 - c^2)`, `l_phi^2 = l_b^2 cos^2 phi + l_c^2 sin^2 phi`: the
+//! inner integral over `c` is the axisymmetric one with the transverse stretch `l_phi`, and
+//! `W = <W_axi(l_a, l_phi)>_phi`, `I_a = <J_a>_phi`, `I_b = <J_t cos^2 phi>_phi`,
+//! `I_c = <J_t sin^2 phi>_phi`. The outer average of a smooth `pi`-periodic even function is
+//! taken by the trapezoidal rule on `[0, pi/2]` with doubling (spectrally accurate). The axis is
+//! the stretch whose `E_i` differs in sign from the other two, so that the crossover cone exists
+//! for every `phi` and moves smoothly with it (no cone opening at some `phi` to make the
+//! outer integrand non-smooth).
+
+use crate::Number;
+use crate::error::FiberError;
+use crate::kernel::stress::Kernel;
+use crate::kinematics::MAX_STRAIN;
+use crate::law::FiberLaw;
+use crate::numeric::adaptive;
+
+/// Relative accuracy of each inner integral.
+const INNER_RTOL: f64 = 1e-14;
+/// Relative accuracy of the outer (phi) average.
+const OUTER_RTOL: f64 = 2e-14;
+/// Largest number of outer nodes before giving up.
+const OUTER_MAX: usize = 4096;
+
+/// The orientation averages of one deformation over the sphere, in the principal frame.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct SphereAverages<D> {
+    /// `W = <U(e)>`.
+    pub energy: D,
+    /// `I_i = <T n_i^2/|m|^p>` along each principal axis (module docs).
+    pub i: [D; 3],
+    /// Buckled fraction `<[e < 0]>`.
+    pub fb: D,
+}
+
+/// The inner (axisymmetric) integrals over `c` in `[0, 1]`: `[W, J_a, J_t, fb]` with
+/// `J_a = int T c^2/|m|^p`, `J_t = int T (1 - c^2)/|m|^p`.
+fn inner<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    ea_big: D,
+    et_big: D,
+) -> Result<[D; 4], FiberError> {
+    let (a, t) = (ea_big.re(), et_big.re());
+    let diff = ea_big - et_big;
+    // Which side of the crossover cone is taut: taut_low means taut for c < c0.
+    let (c0, taut_low, fb) = if a >= 0.0 && t >= 0.0 {
+        (D::zero(), false, D::zero())
+    } else if a <= 0.0 && t <= 0.0 {
+        (D::zero(), true, D::one())
+    } else {
+        let c0 = (-et_big / diff).sqrt();
+        if a > 0.0 {
+            (c0, false, c0)
+        } else {
+            (c0, true, -c0 + 1.0)
+        }
+    };
+    let c0r = c0.re();
+    let mut breaks: Vec<D> = Vec::with_capacity(4);
+    breaks.push(D::zero());
+    let mut mid = [c0, D::zero()];
+    let mut nmid = usize::from(c0r > 0.0 && c0r < 1.0);
+    if let Some(es) = law.taut_kink() {
+        let big_s = es * (2.0 + es);
+        let (lo, hi) = if a < t { (a, t) } else { (t, a) };
+        if lo < big_s && big_s < hi {
+            let cs = ((-et_big + big_s) / diff).sqrt();
+            if cs.re() > 0.0 && cs.re() < 1.0 {
+                mid[nmid] = cs;
+                nmid += 1;
+            }
+        }
+    }
+    if nmid == 2 && mid[1].re() < mid[0].re() {
+        mid.swap(0, 1);
+    }
+    breaks.extend_from_slice(&mid[..nmid]);
+    breaks.push(D::one());
+    let unit = matches!(kernel, Kernel::Unit);
+    let r = adaptive::integrate(&breaks, INNER_RTOL, &mut |c: D| {
+        let c2 = c * c;
+        let g = et_big + diff * c2; // |m|^2 - 1
+        let mm = g + 1.0;
+        let m = mm.sqrt();
+        let e = g / (m + 1.0);
+        let taut = if taut_low { c.re() < c0r } else { c.re() > c0r };
+        let tension = if taut {
+            e * law.taut_ratio(e, None)
+        } else {
+            e * law.buckled_ratio(e)
+        };
+        let f = if unit { tension / mm } else { tension / m };
+        [law.energy(e), f * c2, f * (-c2 + 1.0)]
+    })?;
+    Ok([r[0], r[1], r[2], fb])
+}
+
+/// Finite strains, positive stretches, below the law's lock.
+fn validate<L: FiberLaw, D: Number>(law: &L, strains: &[D; 3]) -> Result<(), FiberError> {
+    const NAMES: [&str; 3] = ["l1", "l2", "l3"];
+    for (i, e) in strains.iter().enumerate() {
+        let e = e.re();
+        if !e.is_finite() {
+            return Err(FiberError::NotFinite {
+                name: NAMES[i],
+                value: e + 1.0,
+            });
+        }
+        if e <= -1.0 {
+            return Err(FiberError::NonPositiveStretch {
+                name: NAMES[i],
+                value: e + 1.0,
+            });
+        }
+        if e > MAX_STRAIN {
+            return Err(FiberError::OutOfRange {
+                name: NAMES[i],
+                range: "(0, 1e15]: above it the buckled cone is narrower than the double resolution of the angle",
+                value: e + 1.0,
+            });
+        }
+        if let Some(es) = law.lock_strain()
+            && e >= es
+        {
+            return Err(FiberError::BeyondLock {
+                stretch: 1.0 + e,
+                lock: 1.0 + es,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The averages of an axisymmetric deformation: axial strain `ea`, transverse strain `et`
+/// (both principal stretches across the axis are `1 + et`). `i[0]` is along the axis, `i[1]` and
+/// `i[2]` across it (equal).
+///
+/// ```
+/// use fibernet::{LinearLaw, kernel::{Kernel, sphere::axisymmetric}};
+/// // Material-linear small strain: sigma_zz = (3 lambda + 2 mu)... with C_ijkl = <n_i n_j n_k n_l>:
+/// // sigma_aa = (3/15) e_a + (2/15) e_t, sigma_tt = (1/15) e_a + (4/15) e_t.
+/// let (ea, et) = (1e-8, -0.3e-8);
+/// let s = axisymmetric(&LinearLaw, Kernel::Virial, ea, et).unwrap();
+/// approx::assert_relative_eq!(s.i[0], 0.2 * ea + 2.0 / 15.0 * et, max_relative = 1e-7);
+/// approx::assert_relative_eq!(s.i[1], ea / 15.0 + 4.0 / 15.0 * et, max_relative = 1e-7);
+/// ```
+///
+/// # Errors
+/// [`FiberError::NotFinite`], [`FiberError::NonPositiveStretch`], [`FiberError::OutOfRange`] for
+/// bad stretches; [`FiberError::BeyondLock`] at or beyond the lock;
+/// [`FiberError::NoConvergence`] if the quadrature cannot resolve the integrand.
+pub fn axisymmetric<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    ea: D,
+    et: D,
+) -> Result<SphereAverages<D>, FiberError> {
+    validate(law, &[ea, et, et])?;
+    let [w, ja, jt, fb] = inner(law, kernel, ea * (ea + 2.0), et * (et + 2.0))?;
+    let half = jt * 0.5;
+    Ok(SphereAverages {
+        energy: w,
+        i: [ja, half, half],
+        fb,
+    })
+}
+
+/// The averages of a deformation with principal strains `e = [e1, e2, e3]` (any order): one
+/// inner integral when two are equal, the outer average over `phi` otherwise (module docs).
+///
+/// # Errors
+/// As [`axisymmetric`]; [`FiberError::NoConvergence`] when the outer average needs more than
+/// 4096 nodes (principal stretches of extreme ratios).
+pub fn principal<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    e: [D; 3],
+) -> Result<SphereAverages<D>, FiberError> {
+    validate(law, &e)?;
+    let big: [D; 3] = [e[0] * (e[0] + 2.0), e[1] * (e[1] + 2.0), e[2] * (e[2] + 2.0)];
+    let r = [big[0].re(), big[1].re(), big[2].re()];
+    // The axis: the odd one of an equal pair, else the one whose sign differs from the others.
+    let axis = if r[1] == r[2] {
+        0
+    } else if r[0] == r[2] {
+        1
+    } else if r[0] == r[1] {
+        2
+    } else {
+        let pos = r.iter().filter(|&&x| x > 0.0).count();
+        let neg = r.iter().filter(|&&x| x < 0.0).count();
+        if pos == 1 && neg >= 1 {
+            (0..3).find(|&i| r[i] > 0.0).unwrap_or(0)
+        } else if neg == 1 && pos >= 1 {
+            (0..3).find(|&i| r[i] < 0.0).unwrap_or(0)
+        } else {
+            // One sign throughout (or zeros): the largest stretch, whose lock layer then sits at c = 1.
+            (0..3)
+                .max_by(|&i, &j| r[i].total_cmp(&r[j]))
+                .unwrap_or(0)
+        }
+    };
+    let (b, c) = match axis {
+        0 => (1, 2),
+        1 => (0, 2),
+        _ => (0, 1),
+    };
+    let mut out = SphereAverages {
+        energy: D::zero(),
+        i: [D::zero(); 3],
+        fb: D::zero(),
+    };
+    if r[b] == r[c] {
+        let [w, ja, jt, fb] = inner(law, kernel, big[axis], big[b])?;
+        out.energy = w;
+        out.i[axis] = ja;
+        out.i[b] = jt * 0.5;
+        out.i[c] = jt * 0.5;
+        out.fb = fb;
+        return Ok(out);
+    }
+    // Outer trapezoidal average over phi in [0, pi/2], nodes phi_j = j (pi/2)/n.
+    let node = |phi: f64| -> Result<[D; 5], FiberError> {
+        let (s, co) = phi.sin_cos();
+        let (c2, s2) = (co * co, s * s);
+        let et = big[b] * c2 + big[c] * s2;
+        let [w, ja, jt, fb] = inner(law, kernel, big[axis], et)?;
+        Ok([w, ja, jt * c2, jt * s2, fb])
+    };
+    let add = |acc: &mut [D; 5], v: [D; 5], wt: f64| {
+        for k in 0..5 {
+            acc[k] += v[k] * wt;
+        }
+    };
+    let mut sum = [D::zero(); 5];
+    add(&mut sum, node(0.0)?, 0.5);
+    add(&mut sum, node(std::f64::consts::FRAC_PI_2)?, 0.5);
+    let mut n = 1usize;
+    let mut prev = sum;
+    loop {
+        // Halve the spacing: add the odd multiples of (pi/2)/(2n).
+        let m = 2 * n;
+        let h = std::f64::consts::FRAC_PI_2 / m as f64;
+        for j in (1..m).step_by(2) {
+            add(&mut sum, node(h * j as f64)?, 1.0);
+        }
+        n = m;
+        let mean: [D; 5] = std::array::from_fn(|k| sum[k] / n as f64);
+        let stress_scale = mean[1].re().abs() + mean[2].re().abs() + mean[3].re().abs();
+        let conv = (0..5).all(|k| {
+            let scale = if k == 0 || k == 4 {
+                mean[k].re().abs()
+            } else {
+                stress_scale
+            };
+            (mean[k].re() - prev[k].re()).abs() <= OUTER_RTOL * scale
+        });
+        if conv && n >= 8 {
+            out.energy = mean[0];
+            out.i[axis] = mean[1];
+            out.i[b] = mean[2];
+            out.i[c] = mean[3];
+            out.fb = mean[4];
+            return Ok(out);
+        }
+        if n >= OUTER_MAX {
+            return Err(FiberError::NoConvergence {
+                solver: "sphere average over phi",
+                reason: format!(
+                    "not converged with {n} nodes (principal stretches of extreme ratios)"
+                ),
+            });
+        }
+        prev = mean;
+    }
+}
