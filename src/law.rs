@@ -433,9 +433,10 @@ impl SaenopyLaw {
     ///
     /// # Errors
     /// [`FiberError::OutOfRange`] naming `k`, `d0`, `lambda_s` or `ds` when it is NaN, infinite or
-    /// out of its range, when only one of `lambda_s`, `ds` is given, or when the stiffening
+    /// out of its range, or when the stiffening
     /// overflows a double at unit strain (`(1 - lambda_s)/ds` above 700, or `k` so large that the
-    /// tension at unit strain does).
+    /// tension at unit strain does); [`FiberError::InvalidLaw`] when only one of `lambda_s`, `ds`
+    /// is given.
     pub fn new(
         k: f64,
         d0: Option<f64>,
@@ -458,11 +459,10 @@ impl SaenopyLaw {
             (_, Some(d)) if !(d.is_finite() && d > 0.0) => {
                 return bad("ds", "(0, inf), given together with lambda_s", d);
             }
-            (Some(l), None) => {
-                return bad("ds", "(0, inf): lambda_s needs ds (or omit both)", l);
-            }
-            (None, Some(d)) => {
-                return bad("lambda_s", "[0, inf): ds needs lambda_s (or omit both)", d);
+            (Some(_), None) | (None, Some(_)) => {
+                return Err(FiberError::InvalidLaw {
+                    what: "saenopy's stiffening needs both lambda_s and ds (or neither)".into(),
+                });
             }
             (Some(l), Some(d)) if (1.0 - l) / d > 700.0 => {
                 return bad(
@@ -552,6 +552,21 @@ impl FiberLaw for SaenopyLaw {
                 ((e - ls) * ls + 0.5 * ls * ls) * self.k + expm1_minus_x(u) * (self.k * ds * ds)
             }
             _ => e * e * (0.5 * self.k),
+        }
+    }
+
+    fn taut_tension<D: Number>(&self, e: D) -> D {
+        // saenopy's form directly (its derivative is the stiffness without cancellation).
+        match self.stiffening() {
+            Some((ls, ds)) if e.re() >= ls => ((e - ls) / ds).exp_m1() * (self.k * ds) + self.k * ls,
+            _ => e * self.k,
+        }
+    }
+
+    fn buckled_tension<D: Number>(&self, e: D) -> D {
+        match self.d0 {
+            Some(d0) => (e / d0).exp_m1() * (self.k * d0),
+            None => e * self.k,
         }
     }
 
@@ -727,6 +742,12 @@ impl FiberLaw for AnyLaw {
     }
     fn buckled_linear_stiffness(&self) -> Option<f64> {
         forward_any!(self, l => l.buckled_linear_stiffness())
+    }
+    fn taut_tension<D: Number>(&self, e: D) -> D {
+        forward_any!(self, l => l.taut_tension(e))
+    }
+    fn buckled_tension<D: Number>(&self, e: D) -> D {
+        forward_any!(self, l => l.buckled_tension(e))
     }
     fn taut_kink(&self) -> Option<f64> {
         forward_any!(self, l => l.taut_kink())

@@ -20,6 +20,7 @@ use crate::asymptotic::near_lock::{NearLock, near_lock};
 use crate::asymptotic::series::{SmallStretchSeries, small_stretch_series};
 use crate::error::{FiberError, not_nan};
 use crate::kernel::Kernel;
+use crate::kernel::general::{Dim, Rheometer, RheometerPoint, StressState, rheometer, stress_state};
 use crate::kernel::stress::{Stress, stress};
 use crate::kinematics::Deformation;
 use crate::law::{FiberLaw, Law, check_law};
@@ -134,6 +135,31 @@ impl<L: FiberLaw + Clone> Model<L> {
         let s = stress(&self.law, self.kernel, &Deformation::from_stretches(l1, l2))?;
         not_nan(s.s11 + s.s22, "the stress")?;
         Ok(s)
+    }
+
+    /// The stress of a deformation gradient `F` (2 x 2 or 3 x 3, row-major; the dimension is its
+    /// size): `W`, the Piola and Cauchy stresses, principal stretches, buckled fraction.
+    ///
+    /// # Errors
+    /// As [`crate::kernel::general::stress_state`].
+    pub fn stress_state(&self, f: &[Vec<f64>]) -> Result<StressState, FiberError> {
+        stress_state(&self.law, self.kernel, f)
+    }
+
+    /// Simple shear `F = I + gamma e_x e_y` or extension `F = diag(gamma, 1, 1)` in `dim`
+    /// dimensions, with `dW/dgamma`.
+    ///
+    /// # Errors
+    /// As [`crate::kernel::general::rheometer`].
+    pub fn rheometer(
+        &self,
+        dim: Dim,
+        kind: Rheometer,
+        gamma: f64,
+    ) -> Result<RheometerPoint, FiberError> {
+        let p = rheometer(&self.law, self.kernel, dim, kind, gamma)?;
+        not_nan(p.dw_dgamma + p.energy, "the rheometer stress")?;
+        Ok(p)
     }
 
     /// Uniaxial stretch with traction-free sides at one axial stretch.

@@ -2,9 +2,10 @@
 
 mod network;
 mod output;
+mod threed;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use fibernet::{FiberError, Kernel, Law, Model, PaperLaw, Stretch, SweepOptions};
+use fibernet::{AnyLaw, FiberError, Kernel, Model, PaperLaw, SaenopyLaw, Stretch, SweepOptions};
 use output::Format;
 
 /// Affine statistical fiber-network model: limits, uniaxial stretch, contracting cell.
@@ -53,6 +54,12 @@ enum Command {
     /// Discrete fiber networks: generate, or stretch one beside the affine model.
     #[command(subcommand)]
     Network(network::NetworkCommand),
+    /// The stress of one deformation gradient (2D or 3D): W, Piola, Cauchy, principal stretches.
+    Stress(threed::StressArgs),
+    /// Simple shear F = I + gamma e_x e_y: W, dW/dgamma and the stress, one point or a sweep.
+    Shear(threed::RheometerArgs),
+    /// Extension F = diag(gamma, 1, 1) (2D: diag(gamma, 1)): W, dW/dgamma and the stress.
+    Extension(threed::RheometerArgs),
     /// Write every panel of the paper's sections 3 and 4 as SVG files into --out.
     Figures {
         /// Output folder (created if missing).
@@ -106,9 +113,22 @@ struct LawArgs {
     /// Limiting fiber strain eps*, > 0, or inf (no stiffening).
     #[arg(long = "eps-star", value_parser = parse_eps_star, default_value = "inf", allow_negative_numbers = true)]
     eps_star: f64,
-    /// Fiber law: paper (buckling + stiffening) or linear (eta = 1, eps* = inf).
+    /// Fiber law: paper (buckling + stiffening), linear (eta = 1, eps* = inf) or saenopy
+    /// (semi-affine fibers: --k, --d0, --lambda-s, --ds).
     #[arg(long, value_enum, default_value_t = LawName::Paper)]
     law: LawName,
+    /// saenopy law: linear fiber stiffness k > 0.
+    #[arg(long, value_parser = parse_f64, allow_negative_numbers = true)]
+    k: Option<f64>,
+    /// saenopy law: buckling decay strain d0 > 0 (omitted: linear compression).
+    #[arg(long, value_parser = parse_f64, allow_negative_numbers = true)]
+    d0: Option<f64>,
+    /// saenopy law: strain lambda_s >= 0 where stiffening starts (with --ds; omitted: none).
+    #[arg(long = "lambda-s", value_parser = parse_f64, allow_negative_numbers = true)]
+    lambda_s: Option<f64>,
+    /// saenopy law: stiffening strain scale ds > 0 (with --lambda-s).
+    #[arg(long, value_parser = parse_f64, allow_negative_numbers = true)]
+    ds: Option<f64>,
     /// Stress integrand: virial (T m m/|m|) or unit (T m m/|m|^2).
     #[arg(long, value_enum, default_value_t = KernelName::Virial)]
     kernel: KernelName,
@@ -118,6 +138,7 @@ struct LawArgs {
 enum LawName {
     Paper,
     Linear,
+    Saenopy,
 }
 
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq)]
@@ -279,12 +300,42 @@ impl From<FiberError> for UserError {
 
 impl LawArgs {
     /// The model these flags describe.
-    fn model(&self) -> Result<Model, UserError> {
-        Ok(Model::new(Law::Paper(self.law()?))?.with_kernel(self.kernel()))
+    fn model(&self) -> Result<Model<AnyLaw>, UserError> {
+        let law = match self.law {
+            LawName::Saenopy => AnyLaw::Saenopy(self.saenopy()?),
+            _ => AnyLaw::Paper(self.law()?),
+        };
+        Ok(Model::new(law)?.with_kernel(self.kernel()))
     }
 
+    /// saenopy's law from --k, --d0, --lambda-s, --ds.
+    fn saenopy(&self) -> Result<SaenopyLaw, UserError> {
+        if self.eta.is_some() || self.eps_star.is_finite() {
+            return Err(UserError(
+                "--law saenopy takes --k, --d0, --lambda-s, --ds; drop --eta/--eps-star".into(),
+            ));
+        }
+        let k = self.k.ok_or_else(|| {
+            UserError("--k is required with --law saenopy (a finite number > 0)".into())
+        })?;
+        Ok(SaenopyLaw::new(k, self.d0, self.lambda_s, self.ds)?)
+    }
+
+    /// The paper's law (or the linear one) from --eta, --eps-star; refuses saenopy's law for the
+    /// commands that are written for the paper's law only (derive, network).
     fn law(&self) -> Result<PaperLaw, UserError> {
+        if self.law != LawName::Saenopy
+            && (self.k.is_some() || self.d0.is_some() || self.lambda_s.is_some() || self.ds.is_some())
+        {
+            return Err(UserError(
+                "--k, --d0, --lambda-s, --ds belong to --law saenopy".into(),
+            ));
+        }
         match self.law {
+            LawName::Saenopy => Err(UserError(
+                "--law saenopy is not available for this command (it takes --law paper or linear)"
+                    .into(),
+            )),
             LawName::Linear => {
                 if self.eta.is_some_and(|e| e != 1.0) || self.eps_star.is_finite() {
                     return Err(UserError(
@@ -431,6 +482,9 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
             out.push_str(&output::render_series(&s, json));
             Ok(())
         }
+        Command::Stress(args) => threed::stress(args, out),
+        Command::Shear(args) => threed::rheometer(args, fibernet::Rheometer::Shear, out),
+        Command::Extension(args) => threed::rheometer(args, fibernet::Rheometer::Extension, out),
         Command::Figures { out: dir } => {
             let written = fibernet::report::figures::render_all(&dir)
                 .map_err(|e| UserError(e.to_string()))?;
@@ -503,14 +557,13 @@ fn cell(args: CellArgs, out: &mut String) -> Result<(), UserError> {
 }
 
 fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
-    let law = args.law.law()?;
     let model = args.law.model()?;
     let format = if args.json {
         Format::Json
     } else {
         args.format.unwrap_or(Format::Table)
     };
-    let es = law.eps_star();
+    let es = model.law().eps_star();
     if let Some(n) = args.sweep {
         // Out-of-range values are refused by the library (mapped to the flag's name).
         let scale = match (args.max_strain, es.is_finite()) {

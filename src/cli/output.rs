@@ -158,18 +158,32 @@ pub fn uniaxial_table_column(key: &str) -> bool {
 }
 
 /// The line above a uniaxial table: the problem and the law it was solved for.
-pub fn uniaxial_table_title(law: &fibernet::Law, kernel: fibernet::Kernel) -> String {
+pub fn uniaxial_table_title(law: &fibernet::AnyLaw, kernel: fibernet::Kernel) -> String {
     let kernel = match kernel {
         fibernet::Kernel::Virial => "virial",
         fibernet::Kernel::Unit => "unit",
     };
     let (eta, es) = (law.eta(), law.eps_star());
-    let law = if eta == 1.0 && es.is_infinite() {
+    let law = if let fibernet::AnyLaw::Saenopy(l) = law {
+        law_saenopy(l)
+    } else if eta == 1.0 && es.is_infinite() {
         "linear law (eta = 1, eps* = inf)".to_string()
     } else {
         format!("paper law, eta = {eta}, eps* = {es}")
     };
     format!("# uniaxial stretch: {law}, {kernel} kernel\n")
+}
+
+/// saenopy's law in words, for a table's title line.
+pub fn law_saenopy(l: &fibernet::SaenopyLaw) -> String {
+    let opt = |x: Option<f64>| x.map_or("none".to_string(), |v| v.to_string());
+    format!(
+        "saenopy law, k = {}, d0 = {}, lambda_s = {}, ds = {}",
+        l.k(),
+        opt(l.d0()),
+        opt(l.lambda_s()),
+        opt(l.ds())
+    )
 }
 
 /// The legend below a uniaxial table.

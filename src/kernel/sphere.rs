@@ -43,8 +43,8 @@ use crate::numeric::adaptive;
 const INNER_RTOL: f64 = 1e-14;
 /// Relative accuracy of the outer (phi) average.
 const OUTER_RTOL: f64 = 2e-14;
-/// Largest number of outer nodes before giving up.
-const OUTER_MAX: usize = 4096;
+/// Largest number of trapezoidal outer nodes before the adaptive fallback.
+const TRAPEZOID_MAX: usize = 256;
 
 /// The orientation averages of one deformation over the sphere, in the principal frame.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -194,8 +194,8 @@ pub fn axisymmetric<L: FiberLaw, D: Number>(
 /// inner integral when two are equal, the outer average over `phi` otherwise (module docs).
 ///
 /// # Errors
-/// As [`axisymmetric`]; [`FiberError::NoConvergence`] when the outer average needs more than
-/// 4096 nodes (principal stretches of extreme ratios).
+/// As [`axisymmetric`]; [`FiberError::NoConvergence`] when the outer average does not converge
+/// (principal stretches of extreme ratios).
 pub fn principal<L: FiberLaw, D: Number>(
     law: &L,
     kernel: Kernel,
@@ -288,13 +288,30 @@ pub fn principal<L: FiberLaw, D: Number>(
             out.fb = mean[4];
             return Ok(out);
         }
-        if n >= OUTER_MAX {
-            return Err(FiberError::NoConvergence {
+        if n >= TRAPEZOID_MAX {
+            // Not spectrally convergent: a principal strain is zero (the crossover cone touches
+            // an end of the phi range) or the stretches are of extreme ratios. Adaptive panels,
+            // which refine toward an end singularity geometrically.
+            let v = adaptive::integrate(
+                &[D::zero(), D::from(std::f64::consts::FRAC_PI_2)],
+                OUTER_RTOL,
+                &mut |phi: D| match node(phi.re()) {
+                    Ok(v) => v,
+                    Err(_) => [D::from(f64::NAN); 5],
+                },
+            )
+            .map_err(|_| FiberError::NoConvergence {
                 solver: "sphere average over phi",
-                reason: format!(
-                    "not converged with {n} nodes (principal stretches of extreme ratios)"
-                ),
-            });
+                reason: "the outer average did not converge (principal stretches of extreme ratios?)"
+                    .into(),
+            })?;
+            let k = std::f64::consts::FRAC_2_PI;
+            out.energy = v[0] * k;
+            out.i[axis] = v[1] * k;
+            out.i[b] = v[2] * k;
+            out.i[c] = v[3] * k;
+            out.fb = v[4] * k;
+            return Ok(out);
         }
         prev = mean;
     }

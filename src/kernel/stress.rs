@@ -173,13 +173,7 @@ pub fn energy_density<L: FiberLaw, D: Number>(
     };
     let a0 = d.crossover();
     if law.adaptive_quadrature() {
-        let breaks = angle_breaks(law, &d, a0);
-        let [w] = adaptive::integrate(&breaks, ADAPTIVE_RTOL, &mut |a: D| {
-            let (s, c) = a.sin_cos();
-            let big = (d.b1 * c * c + d.b2 * s * s) * d.s;
-            let m = (big + 1.0).sqrt();
-            [law.energy(big / (m + 1.0))]
-        })?;
+        let [w] = adaptive_sides(law, &d, a0, |e, _, _, _, _, _| [law.energy(e)])?;
         return Ok(w * FRAC_2_PI);
     }
     let rule = gauss_legendre(64);
@@ -221,9 +215,9 @@ fn reduced_integrals_ordered<L: FiberLaw, D: Number>(
 /// Relative accuracy of the adaptive path (laws with [`FiberLaw::adaptive_quadrature`]).
 pub(crate) const ADAPTIVE_RTOL: f64 = 1e-14;
 
-/// The breakpoints in the reference angle of an ordered deformation (`l1 >= l2`): `0`, the
-/// angle where the strain is the law's taut kink (if it is on the taut side), `a0`, `pi/2`.
-fn angle_breaks<L: FiberLaw, D: Number>(law: &L, def: &Deformation<D>, a0: D) -> Vec<D> {
+/// The taut side's breakpoints in the reference angle of an ordered deformation (`l1 >= l2`):
+/// `0`, the angle where the strain is the law's taut kink (if it is on the taut side), `a0`.
+fn taut_breaks<L: FiberLaw, D: Number>(law: &L, def: &Deformation<D>, a0: D) -> Vec<D> {
     let mut breaks = vec![D::zero()];
     if let Some(es) = law.taut_kink() {
         // |m| = 1 + es at tan^2 a = (E1 - Es)/(Es - E2), E_i = l_i^2 - 1, Es = es (2 + es).
@@ -237,8 +231,48 @@ fn angle_breaks<L: FiberLaw, D: Number>(law: &L, def: &Deformation<D>, a0: D) ->
         }
     }
     breaks.push(a0);
-    breaks.push(D::from(FRAC_PI_2));
     breaks
+}
+
+/// The adaptive path (a law with exponential layers, [`FiberLaw::adaptive_quadrature`]) of an
+/// ordered deformation: `int_0^{pi/2} f` of the integrand values `f(e, taut, c^2, s^2, |m|^2,
+/// |m|)`, the taut side in the angle `a` from axis 1 (split at the law's kink), the buckled side
+/// in `b = pi/2 - a`, so that the layer of width `l2/l1` at `a = pi/2` is resolved however thin
+/// (`b` keeps its relative precision near zero). `|m|^2` is formed from strains on the taut
+/// side and as `l1^2 cos^2 a + l2^2 sin^2 a` on the buckled one when `l2 < 1/2`.
+fn adaptive_sides<L: FiberLaw, D: Number, const K: usize>(
+    law: &L,
+    def: &Deformation<D>,
+    a0: D,
+    f: impl Fn(D, bool, D, D, D, D) -> [D; K],
+) -> Result<[D; K], FiberError> {
+    let taut = adaptive::integrate(&taut_breaks(law, def, a0), ADAPTIVE_RTOL, &mut |a: D| {
+        let (sn, cs) = a.sin_cos();
+        let (c2, s2) = (cs * cs, sn * sn);
+        let bb = def.b1 * c2 + def.b2 * s2;
+        let mm = bb * def.s + 1.0;
+        let m = mm.sqrt();
+        f(def.s * (bb / (m + 1.0)), true, c2, s2, mm, m)
+    })?;
+    let b0 = -a0 + FRAC_PI_2;
+    let l1 = def.e1 + 1.0;
+    let deep = def.l2.re() < 0.5 && def.s.re() == 1.0;
+    let (l1sq, l2sq) = (l1 * l1, def.l2 * def.l2);
+    let buckled = adaptive::integrate(&[D::zero(), b0], ADAPTIVE_RTOL, &mut |b: D| {
+        let (sn, cs) = b.sin_cos();
+        let (c2, s2) = (sn * sn, cs * cs); // cos^2 a = sin^2 b
+        if deep {
+            let mm = l1sq * c2 + l2sq * s2;
+            let m = mm.sqrt();
+            f(m - 1.0, false, c2, s2, mm, m)
+        } else {
+            let bb = def.b1 * c2 + def.b2 * s2;
+            let mm = bb * def.s + 1.0;
+            let m = mm.sqrt();
+            f(def.s * (bb / (m + 1.0)), false, c2, s2, mm, m)
+        }
+    })?;
+    Ok(std::array::from_fn(|k| taut[k] + buckled[k]))
 }
 
 /// The reduced integrals by adaptive panels (a law with exponential layers), split at the
@@ -249,27 +283,19 @@ fn reduced_integrals_adaptive<L: FiberLaw, D: Number>(
     def: &Deformation<D>,
     a0: D,
 ) -> Result<ReducedIntegrals<D>, FiberError> {
-    let breaks = angle_breaks(law, def, a0);
-    let a0r = a0.re();
-    let [i11, i22] = adaptive::integrate(&breaks, ADAPTIVE_RTOL, &mut |a: D| {
-        let (sn, cs) = a.sin_cos();
-        let (c2, s2) = (cs * cs, sn * sn);
-        let bb = def.b1 * c2 + def.b2 * s2;
-        let mm = bb * def.s + 1.0;
-        let m = mm.sqrt();
-        let phi = bb / (m + 1.0);
-        let e = def.s * phi;
-        // The side decides the branch, not the sign of a rounded strain.
-        let t = if a.re() < a0r || (a.re() == a0r && a0r == FRAC_PI_2) {
-            phi * law.taut_ratio(e, None)
+    let inv_s = def.s.recip();
+    let [i11, i22] = adaptive_sides(law, def, a0, |e, taut, c2, s2, mm, m| {
+        // The side decides the branch, not the sign of a rounded strain; T/s (scaled strains).
+        let t = if taut {
+            e * law.taut_ratio(e, None)
         } else {
-            phi * law.buckled_ratio(e)
-        };
-        let f = match kernel {
+            e * law.buckled_ratio(e)
+        } * inv_s;
+        let w = match kernel {
             Kernel::Virial => t / m,
             Kernel::Unit => t / mm,
         };
-        [f * c2, f * s2]
+        [w * c2, w * s2]
     })?;
     Ok(ReducedIntegrals { i11, i22 })
 }
