@@ -68,6 +68,15 @@ pub trait FiberLaw {
     /// Strain energy `U(e) = int_0^e T` per `c0`, on both branches (by the sign of `e`).
     fn energy<D: Number>(&self, e: D) -> D;
 
+    /// [`FiberLaw::energy`] on the taut branch with the distance `gap = eps* - e` to the lock
+    /// given without cancellation (as for [`FiberLaw::taut_ratio`]); near the lock the energy
+    /// grows like `1/gap` and a gap formed by subtraction would make it noisy. The default
+    /// ignores `gap`.
+    fn energy_with_gap<D: Number>(&self, e: D, gap: Option<D>) -> D {
+        let _ = gap;
+        self.energy(e)
+    }
+
     /// The limiting strain and the strength of its double pole, if the law has a lock.
     fn lock(&self) -> Option<Lock> {
         None
@@ -304,6 +313,16 @@ impl FiberLaw for PaperLaw {
         }
         let one_minus = -u + 1.0;
         (u / one_minus + (-u).ln_1p()) * es2
+    }
+
+    fn energy_with_gap<D: Number>(&self, e: D, gap: Option<D>) -> D {
+        match gap {
+            // U = eps*^2 (u/(1 - u) + ln(1 - u)) with 1 - u = gap/eps*: eps*^2 (e/gap + ln(gap/eps*)).
+            Some(g) if self.eps_star.is_finite() && e.re() >= 0.2 * self.eps_star => {
+                (e / g + (g / self.eps_star).ln()) * (self.eps_star * self.eps_star)
+            }
+            _ => self.energy(e),
+        }
     }
 
     fn lock(&self) -> Option<Lock> {
@@ -649,6 +668,9 @@ impl FiberLaw for Law {
     fn energy<D: Number>(&self, e: D) -> D {
         forward!(self, l => l.energy(e))
     }
+    fn energy_with_gap<D: Number>(&self, e: D, gap: Option<D>) -> D {
+        forward!(self, l => l.energy_with_gap(e, gap))
+    }
     fn lock(&self) -> Option<Lock> {
         forward!(self, l => l.lock())
     }
@@ -736,6 +758,9 @@ impl FiberLaw for AnyLaw {
     }
     fn energy<D: Number>(&self, e: D) -> D {
         forward_any!(self, l => l.energy(e))
+    }
+    fn energy_with_gap<D: Number>(&self, e: D, gap: Option<D>) -> D {
+        forward_any!(self, l => l.energy_with_gap(e, gap))
     }
     fn lock(&self) -> Option<Lock> {
         forward_any!(self, l => l.lock())

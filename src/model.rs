@@ -26,6 +26,7 @@ use crate::kinematics::Deformation;
 use crate::law::{FiberLaw, Law, check_law};
 use crate::problems::cell::{CellFields, CellSolution, solve_cell, traction_curve};
 use crate::problems::uniaxial::{UniaxialPoint, solve_uniaxial, sweep_uniaxial_with_progress};
+use crate::problems::uniaxial_sphere::{solve_uniaxial_sphere, sweep_uniaxial_sphere};
 use serde::Serialize;
 
 pub use crate::problems::cell::{CellLoad, CellOptions, Outer};
@@ -160,6 +161,48 @@ impl<L: FiberLaw + Clone> Model<L> {
         let p = rheometer(&self.law, self.kernel, dim, kind, gamma)?;
         not_nan(p.dw_dgamma + p.energy, "the rheometer stress")?;
         Ok(p)
+    }
+
+    /// Uniaxial stretch with traction-free sides in `dim` dimensions (3D: both lateral stretches
+    /// free and equal; the field `s` is then `S3 = <P2(cos theta)>`).
+    ///
+    /// # Errors
+    /// As [`Model::uniaxial`] (2D) or
+    /// [`crate::problems::uniaxial_sphere::solve_uniaxial_sphere`] (3D).
+    pub fn uniaxial_in(&self, dim: Dim, stretch: Stretch) -> Result<UniaxialPoint, FiberError> {
+        match dim {
+            Dim::Two => self.uniaxial(stretch),
+            Dim::Three => check_point(solve_uniaxial_sphere(&self.law, self.kernel, stretch)?),
+        }
+    }
+
+    /// A uniaxial sweep in `dim` dimensions (as [`Model::sweep`]).
+    ///
+    /// # Errors
+    /// As [`Model::sweep`].
+    pub fn sweep_in(
+        &self,
+        dim: Dim,
+        opts: &SweepOptions,
+    ) -> Result<Vec<UniaxialPoint>, FiberError> {
+        if dim == Dim::Two {
+            return self.sweep(opts);
+        }
+        let scale = match (opts.max_strain, self.law.lock_strain()) {
+            (Some(s), _) => s,
+            (None, Some(es)) => es,
+            (None, None) => {
+                return Err(FiberError::OutOfRange {
+                    name: "max_strain",
+                    range: "(0, inf) (required for a law without a lock)",
+                    value: f64::NAN,
+                });
+            }
+        };
+        sweep_uniaxial_sphere(&self.law, self.kernel, opts.points, scale)?
+            .into_iter()
+            .map(check_point)
+            .collect()
     }
 
     /// Uniaxial stretch with traction-free sides at one axial stretch.

@@ -5,7 +5,8 @@ root:
 
     nice -n 10 python3 tools/ref_sphere.py
 
-It writes tests/data/sphere_reference.json.  Deterministic (no randomness, no timing in the file).
+It writes tests/data/sphere_reference.json (``--only-general`` recomputes the general cases of
+an existing file).  Deterministic (no randomness, no timing in the file).
 
 Model (docs/MODEL.md, "Three dimensions")
 -----------------------------------------
@@ -213,6 +214,12 @@ def sphere(law, p, strains, gl=False):
 
     twopi = 2 / mp.pi
     rng = [0, mp.pi / 2]
+    # The kink cone (saenopy's lambda_s) opens at the phi where l_phi has the kink strain: the
+    # outer integrand is not smooth there, so it is a breakpoint.
+    if law["kink"] is not None:
+        S = (1 + law["kink"]) ** 2 - 1
+        if min(E[b], E[c]) < S < max(E[b], E[c]):
+            rng = [0, mp.acos(mp.sqrt((S - E[c]) / (E[b] - E[c]))), mp.pi / 2]
     W = twopi * mp.quad(lambda f: at(f)[0], rng, method="gauss-legendre")
     Ia = twopi * mp.quad(lambda f: at(f)[1], rng, method="gauss-legendre")
     Ib = twopi * mp.quad(lambda f: at(f)[2] * mp.cos(f) ** 2, rng, method="gauss-legendre")
@@ -346,6 +353,29 @@ def law_json(name, spec=None):
     return {"law": "saenopy", "k": args[0], "d0": args[1], "lambda_s": args[2], "ds": args[3]}
 
 
+def only_general():
+    """Recompute the 'general' cases of an existing file (after a change of their method)."""
+    with open(OUT) as fh:
+        data = json.load(fh)
+    mp.mp.dps = 30
+    out = []
+    for c in data["cases"]:
+        if c["kind"] != "general":
+            out.append(c)
+    for name, st in GENERAL:
+        law = make(name)
+        r = sphere(law, 1, st)
+        c = {"kind": "general", "kernel": "virial", "strains": [repr(x) for x in st],
+             "energy": s(r[0]), "i": [s(x) for x in r[1:4]], "fb": s(r[4])}
+        c.update(law_json(name))
+        out.append(c)
+        print(c, flush=True)
+    data["cases"] = out
+    with open(OUT, "w") as fh:
+        json.dump(data, fh, indent=1)
+        fh.write("\n")
+
+
 def main():
     cases = []
     for kernel, p in (("virial", 1), ("unit", 2)):
@@ -419,4 +449,8 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    import sys
+    if sys.argv[1:] == ["--only-general"]:
+        only_general()
+    else:
+        main()

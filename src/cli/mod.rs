@@ -164,6 +164,9 @@ struct UniaxialArgs {
     /// Strain scale of a sweep for a law without a lock (lz - 1 = scale X); default eps*.
     #[arg(long = "max-strain", value_parser = parse_positive, allow_negative_numbers = true)]
     max_strain: Option<f64>,
+    /// Dimension of the network: 2 (circle) or 3 (sphere; s is then S3 = <P2(cos theta)>).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(2..=3))]
+    dim: u32,
     /// Output format.
     #[arg(long, value_enum)]
     format: Option<Format>,
@@ -582,6 +585,20 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
             points: n as usize,
             max_strain: Some(scale),
         };
+        if args.dim == 3 {
+            let pts = model.sweep_in(fibernet::Dim::Three, &opts)?;
+            if format == Format::Table {
+                out.push_str(&output::uniaxial_table_title(model.law(), model.kernel()));
+                out.push_str("# three dimensions (s is S3 = <P2(cos theta)>)\n");
+            }
+            out.push_str(&output::render_list(
+                &pts,
+                format,
+                "points",
+                output::uniaxial_table_column,
+            ));
+            return Ok(());
+        }
         let pts = model.sweep_with_progress(&opts, |done, total| {
             let pct = 100 * done / total;
             if show && pct >= last + 5 {
@@ -611,7 +628,11 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
         (None, Some(x)) => Stretch::Reduced(x),
         _ => unreachable!("clap requires one of --stretch, --reduced, --sweep"),
     };
-    let p = model.uniaxial(input)?;
+    let p = if args.dim == 3 {
+        model.uniaxial_in(fibernet::Dim::Three, input)?
+    } else {
+        model.uniaxial(input)?
+    };
     out.push_str(&output::render_one(&p, format));
     Ok(())
 }

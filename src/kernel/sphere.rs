@@ -59,11 +59,17 @@ pub struct SphereAverages<D> {
 
 /// The inner (axisymmetric) integrals over `c` in `[0, 1]`: `[W, J_a, J_t, fb]` with
 /// `J_a = int T c^2/|m|^p`, `J_t = int T (1 - c^2)/|m|^p`.
+///
+/// `la2`, `lt2` are the squared stretches themselves (`1 + E`): when one is below `1/4`,
+/// `|m|^2 = l_a^2 c^2 + l_t^2 (1 - c^2)` is formed from them, since `1 + E_t + ...` would cancel
+/// (to nothing when `l_t^2` is below the rounding of 1), and `e = |m| - 1`.
 fn inner<L: FiberLaw, D: Number>(
     law: &L,
     kernel: Kernel,
     ea_big: D,
     et_big: D,
+    la2: D,
+    lt2: D,
 ) -> Result<[D; 4], FiberError> {
     let (a, t) = (ea_big.re(), et_big.re());
     let diff = ea_big - et_big;
@@ -102,22 +108,64 @@ fn inner<L: FiberLaw, D: Number>(
     breaks.extend_from_slice(&mid[..nmid]);
     breaks.push(D::one());
     let unit = matches!(kernel, Kernel::Unit);
-    let r = adaptive::integrate(&breaks, INNER_RTOL, &mut |c: D| {
-        let c2 = c * c;
-        let g = et_big + diff * c2; // |m|^2 - 1
-        let mm = g + 1.0;
-        let m = mm.sqrt();
-        let e = g / (m + 1.0);
-        let taut = if taut_low { c.re() < c0r } else { c.re() > c0r };
-        let tension = if taut {
-            e * law.taut_ratio(e, None)
+    let deep = la2.re().min(lt2.re()) < 0.25;
+    let (la, lt) = (la2.sqrt(), lt2.sqrt());
+    // The distance to the lock, without cancellation: at the end of largest strain it is
+    // eps* - e_end, and away from it grows by (l_end^2 - |m|^2)/(l_end + |m|).
+    let axis_top = a >= t;
+    let gap_end = law.lock_strain().map(|es| {
+        if axis_top {
+            -(ea_big / (la + 1.0)) + es
         } else {
-            e * law.buckled_ratio(e)
+            -(et_big / (lt + 1.0)) + es
+        }
+    });
+    // The integrand at c, given also 1 - c (exact near c = 1, where it is the variable).
+    let eval = |c: D, omc: D| -> [D; 3] {
+        let c2 = c * c;
+        let s2 = omc * (-omc + 2.0); // 1 - c^2
+        let (mm, m, e) = if deep {
+            let mm = la2 * c2 + lt2 * s2;
+            let m = mm.sqrt();
+            (mm, m, m - 1.0)
+        } else {
+            // |m|^2 - 1 from the nearer end, where it is a small correction.
+            let g = if c.re() < 0.5 {
+                et_big + diff * c2
+            } else {
+                ea_big - diff * s2
+            };
+            let mm = g + 1.0;
+            let m = mm.sqrt();
+            (mm, m, g / (m + 1.0))
+        };
+        let taut = if taut_low { c.re() < c0r } else { c.re() > c0r };
+        let gap = gap_end.map(|g0| {
+            if axis_top {
+                g0 + diff * s2 / (la + m)
+            } else {
+                g0 - diff * c2 / (lt + m)
+            }
+        });
+        let (tension, energy) = if taut {
+            (e * law.taut_ratio(e, gap), law.energy_with_gap(e, gap))
+        } else {
+            (e * law.buckled_ratio(e), law.energy(e))
         };
         let f = if unit { tension / mm } else { tension / m };
-        [law.energy(e), f * c2, f * (-c2 + 1.0)]
+        [energy, f * c2, f * s2]
+    };
+    // The pieces below the last breakpoint in c; the last piece in u = 1 - c.
+    let n = breaks.len();
+    let last = breaks[n - 2];
+    let mut r = [D::zero(); 3];
+    if n > 2 {
+        r = adaptive::integrate(&breaks[..n - 1], INNER_RTOL, &mut |c: D| eval(c, -c + 1.0))?;
+    }
+    let top = adaptive::integrate(&[D::zero(), -last + 1.0], INNER_RTOL, &mut |u: D| {
+        eval(-u + 1.0, u)
     })?;
-    Ok([r[0], r[1], r[2], fb])
+    Ok([r[0] + top[0], r[1] + top[1], r[2] + top[2], fb])
 }
 
 /// Finite strains, positive stretches, below the law's lock.
@@ -181,7 +229,8 @@ pub fn axisymmetric<L: FiberLaw, D: Number>(
     et: D,
 ) -> Result<SphereAverages<D>, FiberError> {
     validate(law, &[ea, et, et])?;
-    let [w, ja, jt, fb] = inner(law, kernel, ea * (ea + 2.0), et * (et + 2.0))?;
+    let (la, lt) = (ea + 1.0, et + 1.0);
+    let [w, ja, jt, fb] = inner(law, kernel, ea * (ea + 2.0), et * (et + 2.0), la * la, lt * lt)?;
     let half = jt * 0.5;
     Ok(SphereAverages {
         energy: w,
@@ -203,13 +252,17 @@ pub fn principal<L: FiberLaw, D: Number>(
 ) -> Result<SphereAverages<D>, FiberError> {
     validate(law, &e)?;
     let big: [D; 3] = [e[0] * (e[0] + 2.0), e[1] * (e[1] + 2.0), e[2] * (e[2] + 2.0)];
+    let sq: [D; 3] = std::array::from_fn(|i| (e[i] + 1.0) * (e[i] + 1.0));
     let r = [big[0].re(), big[1].re(), big[2].re()];
     // The axis: the odd one of an equal pair, else the one whose sign differs from the others.
-    let axis = if r[1] == r[2] {
+    // With dual numbers equal values may carry different derivatives: the phi average then
+    // (constant in phi at the real level, so it converges at once) keeps them exact.
+    let plain = D::NDERIV == 0;
+    let axis = if plain && r[1] == r[2] {
         0
-    } else if r[0] == r[2] {
+    } else if plain && r[0] == r[2] {
         1
-    } else if r[0] == r[1] {
+    } else if plain && r[0] == r[1] {
         2
     } else {
         let pos = r.iter().filter(|&&x| x > 0.0).count();
@@ -235,8 +288,8 @@ pub fn principal<L: FiberLaw, D: Number>(
         i: [D::zero(); 3],
         fb: D::zero(),
     };
-    if r[b] == r[c] {
-        let [w, ja, jt, fb] = inner(law, kernel, big[axis], big[b])?;
+    if plain && r[b] == r[c] {
+        let [w, ja, jt, fb] = inner(law, kernel, big[axis], big[b], sq[axis], sq[b])?;
         out.energy = w;
         out.i[axis] = ja;
         out.i[b] = jt * 0.5;
@@ -249,7 +302,8 @@ pub fn principal<L: FiberLaw, D: Number>(
         let (s, co) = phi.sin_cos();
         let (c2, s2) = (co * co, s * s);
         let et = big[b] * c2 + big[c] * s2;
-        let [w, ja, jt, fb] = inner(law, kernel, big[axis], et)?;
+        let lt2 = sq[b] * c2 + sq[c] * s2;
+        let [w, ja, jt, fb] = inner(law, kernel, big[axis], et, sq[axis], lt2)?;
         Ok([w, ja, jt * c2, jt * s2, fb])
     };
     let add = |acc: &mut [D; 5], v: [D; 5], wt: f64| {
@@ -257,6 +311,24 @@ pub fn principal<L: FiberLaw, D: Number>(
             acc[k] += v[k] * wt;
         }
     };
+    // saenopy's kink cone opens at the phi where l_phi has the kink strain: the outer integrand
+    // is not smooth there, so adaptive panels split at it take the average.
+    let kink_phi = law.taut_kink().and_then(|es| {
+        let big_s = es * (2.0 + es);
+        let (lo, hi) = (r[b].min(r[c]), r[b].max(r[c]));
+        (lo < big_s && big_s < hi)
+            .then(|| ((-big[c] + big_s) / (big[b] - big[c])).sqrt().acos())
+    });
+    if let Some(phi_s) = kink_phi {
+        return outer_adaptive(&[D::zero(), phi_s, D::from(std::f64::consts::FRAC_PI_2)], out, axis, b, c, |phi| {
+            let (s, co) = phi.sin_cos();
+            let (c2, s2) = (co * co, s * s);
+            let et = big[b] * c2 + big[c] * s2;
+            let lt2 = sq[b] * c2 + sq[c] * s2;
+            let [w, ja, jt, fb] = inner(law, kernel, big[axis], et, sq[axis], lt2)?;
+            Ok([w, ja, jt * c2, jt * s2, fb])
+        });
+    }
     let mut sum = [D::zero(); 5];
     add(&mut sum, node(0.0)?, 0.5);
     add(&mut sum, node(std::f64::consts::FRAC_PI_2)?, 0.5);
@@ -292,27 +364,49 @@ pub fn principal<L: FiberLaw, D: Number>(
             // Not spectrally convergent: a principal strain is zero (the crossover cone touches
             // an end of the phi range) or the stretches are of extreme ratios. Adaptive panels,
             // which refine toward an end singularity geometrically.
-            let v = adaptive::integrate(
+            return outer_adaptive(
                 &[D::zero(), D::from(std::f64::consts::FRAC_PI_2)],
-                OUTER_RTOL,
-                &mut |phi: D| match node(phi.re()) {
-                    Ok(v) => v,
-                    Err(_) => [D::from(f64::NAN); 5],
-                },
-            )
-            .map_err(|_| FiberError::NoConvergence {
-                solver: "sphere average over phi",
-                reason: "the outer average did not converge (principal stretches of extreme ratios?)"
-                    .into(),
-            })?;
-            let k = std::f64::consts::FRAC_2_PI;
-            out.energy = v[0] * k;
-            out.i[axis] = v[1] * k;
-            out.i[b] = v[2] * k;
-            out.i[c] = v[3] * k;
-            out.fb = v[4] * k;
-            return Ok(out);
+                out,
+                axis,
+                b,
+                c,
+                |phi: D| node(phi.re()),
+            );
         }
         prev = mean;
     }
+}
+
+/// The outer average over `phi` by adaptive panels between `breaks`.
+fn outer_adaptive<D: Number>(
+    breaks: &[D],
+    mut out: SphereAverages<D>,
+    axis: usize,
+    b: usize,
+    c: usize,
+    node: impl Fn(D) -> Result<[D; 5], FiberError>,
+) -> Result<SphereAverages<D>, FiberError> {
+    let mut failed = None;
+    let v = adaptive::integrate(breaks, OUTER_RTOL, &mut |phi: D| match node(phi) {
+        Ok(v) => v,
+        Err(e) => {
+            failed = Some(e);
+            [D::from(f64::NAN); 5]
+        }
+    });
+    if let Some(e) = failed {
+        return Err(e);
+    }
+    let v = v.map_err(|_| FiberError::NoConvergence {
+        solver: "sphere average over phi",
+        reason: "the outer average did not converge (principal stretches of extreme ratios?)"
+            .into(),
+    })?;
+    let k = std::f64::consts::FRAC_2_PI;
+    out.energy = v[0] * k;
+    out.i[axis] = v[1] * k;
+    out.i[b] = v[2] * k;
+    out.i[c] = v[3] * k;
+    out.fb = v[4] * k;
+    Ok(out)
 }

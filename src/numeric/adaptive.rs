@@ -19,9 +19,11 @@ use crate::numeric::quadrature::gauss_legendre;
 /// Gauss–Legendre order on each panel.
 const ORDER: usize = 16;
 /// Most panels refined before giving up.
-const MAX_PANELS: usize = 4000;
-/// Rounding floor, in units of the panel's `L1` norm.
-const NOISE: f64 = 1e-15;
+const MAX_PANELS: usize = 20_000;
+/// Rounding floor, in units of the panel's `L1` norm: an integrand whose rounding is amplified
+/// (a tension next to its lock, `T ~ 1/gap^2` with `gap` formed by subtraction) is noisy at
+/// about `1e-14` of its size.
+const NOISE: f64 = 2e-14;
 
 /// One panel: ends, its Gauss–Legendre value, and the `L1` norm of the real parts.
 struct Panel<D, const K: usize> {
@@ -58,7 +60,7 @@ fn rule<D: Number, const K: usize>(
 /// are skipped), to relative accuracy `rtol` in every component (module docs).
 ///
 /// # Errors
-/// [`FiberError::NoConvergence`] if more than 4000 panels would be needed, or the integrand is
+/// [`FiberError::NoConvergence`] if more than 20000 panels would be needed, or the integrand is
 /// not finite at a node.
 pub fn integrate<D: Number, const K: usize>(
     breaks: &[D],
@@ -93,6 +95,7 @@ pub fn integrate<D: Number, const K: usize>(
         let right = rule(mid, p.hi, f);
         let share = (p.hi.re() - p.lo.re()) / total;
         let mut ok = true;
+        let mut worst = (0usize, 0.0f64, 0.0f64);
         for k in 0..K {
             let two = left.q[k].re() + right.q[k].re();
             let diff = (two - p.q[k].re()).abs();
@@ -105,17 +108,31 @@ pub fn integrate<D: Number, const K: usize>(
             let tol = (rtol * scale[k] * share).max(NOISE * (left.abs[k] + right.abs[k]));
             if diff > tol {
                 ok = false;
+                worst = (k, diff, tol);
                 break;
             }
         }
-        if ok {
+        // At the rounding of its ends a panel cannot be refined further: its nodes are rounded
+        // (relative noise f'/f times the rounding of x, large next to a pole), so it is accepted
+        // when the difference, however noisy, is negligible on the scale of the whole integral.
+        let at_rounding = (p.hi.re() - p.lo.re())
+            <= 1e-300 + 256.0 * f64::EPSILON * p.hi.re().abs().max(p.lo.re().abs());
+        let negligible = at_rounding && worst.1 <= 1e-3 * rtol * scale[worst.0];
+        if ok || negligible {
             for k in 0..K {
                 sum[k] += left.q[k] + right.q[k];
             }
-        } else if (p.hi.re() - p.lo.re()) <= 1e-300 + 4.0 * f64::EPSILON * p.hi.re().abs() {
+        } else if at_rounding {
             return Err(FiberError::NoConvergence {
                 solver: "adaptive quadrature",
-                reason: "a panel shrank to the rounding of its ends".into(),
+                reason: format!(
+                    "a panel shrank to the rounding of its ends at [{:e}, {:e}] (component {}: difference {:e} above the tolerance {:e})",
+                    p.lo.re(),
+                    p.hi.re(),
+                    worst.0,
+                    worst.1,
+                    worst.2
+                ),
             });
         } else {
             todo.push(left);

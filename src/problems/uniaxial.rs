@@ -94,7 +94,7 @@ pub struct UniaxialPoint {
 
 /// The axial strain `e1`, the reduced stretch and the gap `eps* - e1` to the lock (exact for a
 /// reduced stretch: `eps* (1 - X)`, so that every `X < 1` keeps its own distance to the lock).
-fn resolve<L: FiberLaw>(
+pub(crate) fn resolve<L: FiberLaw>(
     law: &L,
     input: Stretch,
 ) -> Result<(f64, Option<f64>, Option<f64>), FiberError> {

@@ -1,0 +1,193 @@
+//! Traction-free uniaxial stretch of a three-dimensional network (MODEL.md §10, NUMERICS.md
+//! "Three dimensions").
+//!
+//! `F = diag(lz, lx, lx)` with `lz` prescribed and both lateral stretches free and equal by
+//! symmetry; `lx` solves `sigma_xx = 0`, i.e. the transverse orientation average
+//! `I_t(lz, lx) = <T n_x^2/|m|^p> = 0` (the prefactor `lx^2/J` dropped, as in 2D), in
+//! `x = ln lx` by the safeguarded Newton–bisection of `numeric::roots` with the exact AD
+//! derivative. The axisymmetric kernel (`kernel::sphere::axisymmetric`) is one integral over
+//! `c = cos theta`, so a point costs some ten kernel calls.
+//!
+//! Reported as in 2D ([`UniaxialPoint`], the same keys): `nu = (1 - lx)/(lz - 1)`, `k = lz/lx`,
+//! `rho = 1/(lz lx^2)`, `fb` (the buckled cone about the transverse plane), `alpha0` (the
+//! crossover cone's half-angle from the stretch axis), `Sigma_zz = (lz/lx^2) I_a`,
+//! `E_zz = Sigma_zz/(lz - 1)`, the tangent `dSigma_zz/dlz` along the path (implicit
+//! differentiation of `I_t = 0` by dual numbers), and in the field `s` the order parameter
+//! `S3 = <P2(cos theta~)>` of the deformed directions about the stretch axis, in closed form:
+//! `<cos^2 theta~> = (lz^2/D)(1 - (lx/sqrt D) atan(sqrt D/lx))`, `D = lz^2 - lx^2`.
+
+use crate::Number;
+use crate::error::FiberError;
+use crate::kernel::Kernel;
+use crate::kernel::sphere::axisymmetric;
+use crate::law::FiberLaw;
+use crate::numeric::roots::{GenericResidual, Tolerance, newton_in_bracket, Ad};
+use crate::problems::uniaxial::{Stretch, UniaxialPoint, resolve};
+use num_dual::{Dual64, DualNum};
+
+/// Smallest `ln lx` searched (`lx = 1e-12`): below it the layer at the transverse plane is
+/// thinner than the sphere kernel's panels resolve in `c`.
+const LN_LX_MIN: f64 = -27.631021115928547;
+
+struct Lateral<'a, L> {
+    law: &'a L,
+    kernel: Kernel,
+    e1: f64,
+}
+
+impl<L: FiberLaw> GenericResidual for Lateral<'_, L> {
+    fn residual<D: Number>(&self, x: D) -> Result<D, FiberError> {
+        Ok(axisymmetric(self.law, self.kernel, D::from(self.e1), x.exp_m1())?.i[1])
+    }
+}
+
+/// `S3 = <P2(cos theta~)>` of the deformed directions of `diag(lz, lx, lx)` (module docs).
+pub fn order_s3(lz: f64, lx: f64) -> f64 {
+    let d = (lz - lx) * (lz + lx);
+    let t = d / (lx * lx);
+    let mean_c2 = if t.abs() < 0.2 {
+        // <c~^2> = (1 + t) int_0^1 c^2/(1 + t c^2) dc = (1 + t) sum_k (-t)^k/(2k + 3), t = D/lx^2
+        // (the closed forms cancel near the isotropic state; 25 terms reach 1e-18 at |t| < 0.2).
+        let mut acc = 0.0;
+        for k in (0..25).rev() {
+            acc = acc * -t + 1.0 / (2 * k + 3) as f64;
+        }
+        (1.0 + t) * acc
+    } else if d > 0.0 {
+        let r = d.sqrt();
+        lz * lz / d * (1.0 - lx / r * (r / lx).atan())
+    } else {
+        let r = (-d).sqrt();
+        lz * lz / d * (1.0 - lx / r * (r / lx).atanh())
+    };
+    1.5 * mean_c2 - 0.5
+}
+
+/// One point of traction-free uniaxial stretch in 3D.
+///
+/// ```
+/// use fibernet::{LinearLaw, Kernel, Stretch, problems::uniaxial_sphere::solve_uniaxial_sphere};
+/// // Material-linear small strain: nu = lambda/(2 (lambda + mu)) = 1/4, E = 1/6 (MODEL.md §10).
+/// let p = solve_uniaxial_sphere(&LinearLaw, Kernel::Virial, Stretch::Strain(1e-6)).unwrap();
+/// approx::assert_relative_eq!(p.nu, 0.25, max_relative = 1e-5);
+/// approx::assert_relative_eq!(p.e_zz, 1.0 / 6.0, max_relative = 1e-5);
+/// ```
+///
+/// # Errors
+/// As [`crate::problems::uniaxial::solve_uniaxial`] for the stretch;
+/// [`FiberError::NoConvergence`] when no lateral stretch above `1e-12` balances the transverse
+/// stress (close to the lock of a stiffening law, where `lx` collapses); the kernel's errors.
+pub fn solve_uniaxial_sphere<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    input: Stretch,
+) -> Result<UniaxialPoint, FiberError> {
+    let (e1, reduced, _) = resolve(law, input)?;
+    let res = Lateral { law, kernel, e1 };
+    let f = |x: f64| res.residual(x);
+    // Bracket: lx = 1 is all taut (I_t > 0); step ln lx down until I_t < 0.
+    let hi = (0.0, f(0.0)?);
+    let mut lo_x = -(0.5 * e1.ln_1p()).clamp(1e-300, 0.5);
+    let mut lo = (lo_x, f(lo_x)?);
+    while lo.1 > 0.0 {
+        if lo_x <= LN_LX_MIN {
+            return Err(FiberError::NoConvergence {
+                solver: "3D uniaxial lateral stretch",
+                reason: format!(
+                    "no lateral stretch above 1e-12 balances the transverse stress at lz = {}",
+                    1.0 + e1
+                ),
+            });
+        }
+        lo_x = (lo_x * 2.0).max(LN_LX_MIN);
+        lo = (lo_x, f(lo_x)?);
+    }
+    let tol = Tolerance {
+        abs: 1e-300,
+        rel: 4.0 * f64::EPSILON,
+    };
+    let x = newton_in_bracket(
+        Ad(Lateral { law, kernel, e1 }),
+        0.5 * (lo.0 + hi.0),
+        lo,
+        hi,
+        tol,
+        "3D uniaxial lateral stretch",
+    )?;
+    assemble(law, kernel, e1, reduced, x)
+}
+
+fn assemble<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    e1: f64,
+    reduced: Option<f64>,
+    x: f64,
+) -> Result<UniaxialPoint, FiberError> {
+    let lz = 1.0 + e1;
+    let lx = x.exp();
+    let et = x.exp_m1();
+    // Partials of I_t and of Sigma_zz = (lz/lx^2) I_a in e1 and in x, by dual numbers.
+    let sigma = |e: Dual64, xx: Dual64| -> Result<(Dual64, Dual64), FiberError> {
+        let r = axisymmetric(law, kernel, e, xx.exp_m1())?;
+        Ok((r.i[1], (e + 1.0) * (xx * -2.0).exp() * r.i[0]))
+    };
+    let (it_e, sz_e) = sigma(Dual64::from(e1).derivative(), Dual64::from(x))?;
+    let (it_x, sz_x) = sigma(Dual64::from(e1), Dual64::from(x).derivative())?;
+    let dx_de = -it_e.eps / it_x.eps;
+    let s_zz = sz_e.re;
+    let tangent = sz_e.eps + sz_x.eps * dx_de;
+    let r = axisymmetric(law, kernel, e1, et)?;
+    let ln_k = e1.ln_1p() - x;
+    let ln_rho = -e1.ln_1p() - 2.0 * x;
+    let fb = r.fb;
+    let ln = |v: f64| if v > 0.0 { v.ln() } else { f64::NAN };
+    let point = UniaxialPoint {
+        stretch: lz,
+        strain: e1,
+        reduced,
+        lambda_x: lx,
+        ln_lambda_x: x,
+        k: ln_k.exp(),
+        ln_k,
+        nu: -et / e1,
+        s: order_s3(lz, lx),
+        rho: ln_rho.exp(),
+        ln_rho,
+        fb,
+        // The crossover cone: cos alpha0 = c0 = fb (taut inside the cone about the axis).
+        alpha0: fb.clamp(0.0, 1.0).acos(),
+        sigma_zz: s_zz,
+        ln_sigma_zz: ln(s_zz),
+        e_zz: s_zz / e1,
+        ln_e_zz: ln(s_zz / e1),
+        e_tangent: tangent,
+        ln_e_tangent: ln(tangent),
+        dln_lambda_x: dx_de,
+    };
+    Ok(point)
+}
+
+/// A 3D sweep of `n` points of the axial strain `scale X_i`, `X_i` as in the 2D sweep
+/// ([`crate::problems::uniaxial::sweep_points`]).
+///
+/// # Errors
+/// [`FiberError::OutOfRange`] for `n = 0` or a bad scale; errors of the point solves.
+pub fn sweep_uniaxial_sphere<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    n: usize,
+    scale: f64,
+) -> Result<Vec<UniaxialPoint>, FiberError> {
+    if n == 0 || !(scale.is_finite() && scale > 0.0) {
+        return Err(FiberError::OutOfRange {
+            name: "points",
+            range: "at least 1, with a finite positive strain scale",
+            value: n as f64,
+        });
+    }
+    crate::problems::uniaxial::sweep_points(n)
+        .into_iter()
+        .map(|xr| solve_uniaxial_sphere(law, kernel, Stretch::Strain(scale * xr)))
+        .collect()
+}
