@@ -1,0 +1,132 @@
+//! Traction-free uniaxial stretch in 3D (issue 12): against the mpmath reference of
+//! tools/ref_uniaxial_sphere.py (tests/data/uniaxial_sphere_reference.json, 30 digits), the
+//! material-linear limit of MODEL.md §10 (`nu = 1/4`, `E = 1/6`) with its rate, the equilibrium
+//! (`sigma_xx = 0`) through the general-F stress, the AD path tangent against central
+//! differences, and the S3 closed form against quadrature.
+
+mod common;
+use common::{AD_FD_RTOL, load, num, rel};
+use fibernet::kernel::Kernel;
+use fibernet::kernel::general::stress_state;
+use fibernet::problems::uniaxial_sphere::{order_s3, solve_uniaxial_sphere, sweep_uniaxial_sphere};
+use fibernet::{AnyLaw, Dim, FiberError, LinearLaw, Model, PaperLaw, SaenopyLaw, Stretch};
+
+fn law_of(c: &serde_json::Value) -> AnyLaw {
+    match c["law"].as_str().unwrap() {
+        "paper" => PaperLaw::new(num(c, "eta").unwrap(), num(c, "eps_star").unwrap_or(f64::INFINITY))
+            .unwrap()
+            .into(),
+        _ => SaenopyLaw::new(num(c, "k").unwrap(), num(c, "d0"), num(c, "lambda_s"), num(c, "ds"))
+            .unwrap()
+            .into(),
+    }
+}
+
+#[test]
+fn points_match_reference() {
+    let data = load("uniaxial_sphere_reference.json");
+    let cases = data["cases"].as_array().unwrap();
+    assert!(cases.len() >= 8);
+    let mut worst = (0.0f64, String::new());
+    for c in cases {
+        let law = law_of(c);
+        let v = num(c, "value").unwrap();
+        let input = if c["input"] == "reduced" {
+            Stretch::Reduced(v)
+        } else {
+            Stretch::Strain(v)
+        };
+        let p = solve_uniaxial_sphere(&law, Kernel::Virial, input).unwrap();
+        for (name, got, key) in [
+            ("lambda_x", p.lambda_x, "lambda_x"),
+            ("nu", p.nu, "nu"),
+            ("sigma_zz", p.sigma_zz, "sigma_zz"),
+            ("s3", p.s, "s3"),
+        ] {
+            let err = rel(got, num(c, key).unwrap());
+            if err > worst.0 {
+                worst = (err, format!("{name} {c}: {got}"));
+            }
+        }
+    }
+    eprintln!("WORST {:e} {}", worst.0, worst.1);
+    assert!(worst.0 < 1e-11, "{:e} {}", worst.0, worst.1);
+}
+
+#[test]
+fn material_linear_limit_and_rate() {
+    // nu = lambda/(2(lambda + mu)) = 1/4, E = mu(3 lambda + 2 mu)/(lambda + mu) = 1/6 with
+    // lambda = mu = 1/15; the deviation is linear in the strain (rate asserted: halving the
+    // strain halves it).
+    let p = |e: f64| solve_uniaxial_sphere(&LinearLaw, Kernel::Virial, Stretch::Strain(e)).unwrap();
+    let (a, b) = (p(1e-3), p(5e-4));
+    let (da, db) = (a.nu - 0.25, b.nu - 0.25);
+    assert!(da.abs() < 1e-3 && rel(da / db, 2.0) < 1e-2, "{da} {db}");
+    let (ea, eb) = (a.e_zz - 1.0 / 6.0, b.e_zz - 1.0 / 6.0);
+    assert!(ea.abs() < 1e-3 && rel(ea / eb, 2.0) < 1e-2, "{ea} {eb}");
+    let t = p(1e-7);
+    assert!(rel(t.nu, 0.25) < 1e-6 && rel(t.e_zz, 1.0 / 6.0) < 1e-6);
+    assert!(rel(t.e_tangent, 1.0 / 6.0) < 1e-6);
+    // The paper's law at small strain has eta = c(0-)/c(0+) < 1: nu above the linear 1/4.
+    let q = solve_uniaxial_sphere(&PaperLaw::new(0.05, 0.3).unwrap(), Kernel::Virial, Stretch::Strain(1e-6)).unwrap();
+    assert!(q.nu > 0.25);
+}
+
+#[test]
+fn sides_are_traction_free_and_tangent_is_exact() {
+    let law = PaperLaw::new(0.05, 0.3).unwrap();
+    for x in [0.1, 0.5, 0.9] {
+        let p = solve_uniaxial_sphere(&law, Kernel::Virial, Stretch::Reduced(x)).unwrap();
+        let f = vec![
+            vec![p.stretch, 0.0, 0.0],
+            vec![0.0, p.lambda_x, 0.0],
+            vec![0.0, 0.0, p.lambda_x],
+        ];
+        let st = stress_state(&law, Kernel::Virial, &f).unwrap();
+        assert!(rel(st.cauchy[0][0], p.sigma_zz) < 1e-12);
+        assert!((st.cauchy[1][1] / st.cauchy[0][0]).abs() < 1e-13, "{:e}", st.cauchy[1][1]);
+        // dSigma_zz/dlz along the path, by central differences of solved points.
+        let h = 1e-6;
+        let s = |e: f64| solve_uniaxial_sphere(&law, Kernel::Virial, Stretch::Strain(e)).unwrap().sigma_zz;
+        let fd = (s(p.strain + h) - s(p.strain - h)) / (2.0 * h);
+        assert!(rel(p.e_tangent, fd) < AD_FD_RTOL, "AD {} vs FD {fd}", p.e_tangent);
+    }
+}
+
+#[test]
+fn s3_closed_form_matches_quadrature() {
+    for (lz, lx) in [(1.3, 0.8), (1.0 + 1e-9, 1.0 - 1e-9), (1.1, 1e-3), (0.9, 1.2), (1.05, 0.97)] {
+        let n = 200_000;
+        let h = 1.0 / n as f64;
+        let q: f64 = (0..n)
+            .map(|i| {
+                let c: f64 = (i as f64 + 0.5) * h;
+                let ct2 = lz * lz * c * c / (lz * lz * c * c + lx * lx * (1.0 - c * c));
+                (1.5 * ct2 - 0.5) * h
+            })
+            .sum();
+        let s = order_s3(lz, lx);
+        assert!((s - q).abs() < 1e-9, "S3({lz}, {lx}) = {s} vs {q}");
+    }
+}
+
+#[test]
+fn sweep_to_the_lock_and_errors() {
+    let law = PaperLaw::new(0.05, 0.3).unwrap();
+    let pts = sweep_uniaxial_sphere(&law, Kernel::Virial, 12, 0.3).unwrap();
+    assert_eq!(pts.len(), 12);
+    for w in pts.windows(2) {
+        assert!(w[1].lambda_x < w[0].lambda_x && w[1].s > w[0].s && w[1].sigma_zz > w[0].sigma_zz);
+    }
+    let model = Model::new(AnyLaw::from(law)).unwrap();
+    let p = model.uniaxial_in(Dim::Three, Stretch::Reduced(0.999)).unwrap();
+    assert!(p.lambda_x > 0.0 && p.lambda_x < pts[11].lambda_x);
+    assert!(matches!(
+        model.uniaxial_in(Dim::Three, Stretch::Axial(1.3)),
+        Err(FiberError::StretchOutOfRange { .. })
+    ));
+    assert!(matches!(
+        model.uniaxial_in(Dim::Three, Stretch::Reduced(f64::NAN)),
+        Err(FiberError::ReducedOutOfRange { .. })
+    ));
+}
