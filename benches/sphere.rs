@@ -27,7 +27,15 @@ fn sphere(c: &mut Criterion) {
         })
     });
     c.bench_function("sphere/axisymmetric near lock (X = 0.999)", |b| {
-        b.iter(|| axisymmetric(&law, Kernel::Virial, black_box(0.3 * 0.999), black_box(-0.8)).unwrap())
+        b.iter(|| {
+            axisymmetric(
+                &law,
+                Kernel::Virial,
+                black_box(0.3 * 0.999),
+                black_box(-0.8),
+            )
+            .unwrap()
+        })
     });
     c.bench_function("sphere/general f64", |b| {
         b.iter(|| principal(&law, Kernel::Virial, black_box([0.15, -0.05, -0.2])).unwrap())
@@ -37,7 +45,9 @@ fn sphere(c: &mut Criterion) {
         b.iter(|| axisymmetric(&sae, Kernel::Virial, black_box(0.05), black_box(-0.02)).unwrap())
     });
     c.bench_function("sphere/uniaxial point X = 0.5", |b| {
-        b.iter(|| solve_uniaxial_sphere(&law, Kernel::Virial, Stretch::Reduced(black_box(0.5))).unwrap())
+        b.iter(|| {
+            solve_uniaxial_sphere(&law, Kernel::Virial, Stretch::Reduced(black_box(0.5))).unwrap()
+        })
     });
 }
 

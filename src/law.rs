@@ -577,7 +577,9 @@ impl FiberLaw for SaenopyLaw {
     fn taut_tension<D: Number>(&self, e: D) -> D {
         // saenopy's form directly (its derivative is the stiffness without cancellation).
         match self.stiffening() {
-            Some((ls, ds)) if e.re() >= ls => ((e - ls) / ds).exp_m1() * (self.k * ds) + self.k * ls,
+            Some((ls, ds)) if e.re() >= ls => {
+                ((e - ls) / ds).exp_m1() * (self.k * ds) + self.k * ls
+            }
             _ => e * self.k,
         }
     }

@@ -20,7 +20,9 @@ use crate::asymptotic::near_lock::{NearLock, near_lock};
 use crate::asymptotic::series::{SmallStretchSeries, small_stretch_series};
 use crate::error::{FiberError, not_nan};
 use crate::kernel::Kernel;
-use crate::kernel::general::{Dim, Rheometer, RheometerPoint, StressState, rheometer, stress_state};
+use crate::kernel::general::{
+    Dim, Rheometer, RheometerPoint, StressState, rheometer, stress_state,
+};
 use crate::kernel::stress::{Stress, stress};
 use crate::kinematics::Deformation;
 use crate::law::{FiberLaw, Law, check_law};

@@ -31,23 +31,52 @@ fn refused(args: &[&str], needle: &str) {
 }
 
 const COLLAGEN: [&str; 10] = [
-    "--law", "saenopy", "--k", "1645", "--d0", "0.0008", "--lambda-s", "0.0075", "--ds", "0.033",
+    "--law",
+    "saenopy",
+    "--k",
+    "1645",
+    "--d0",
+    "0.0008",
+    "--lambda-s",
+    "0.0075",
+    "--ds",
+    "0.033",
 ];
 
 #[test]
 fn stress_keys_and_values() {
     let v = json(&[
-        "stress", "--dim", "3", "--deformation", "1.15,0,0;0,0.95,0;0,0,0.8", "--eta", "0.05",
-        "--eps-star", "0.3", "--json",
+        "stress",
+        "--dim",
+        "3",
+        "--deformation",
+        "1.15,0,0;0,0.95,0;0,0,0.8",
+        "--eta",
+        "0.05",
+        "--eps-star",
+        "0.3",
+        "--json",
     ]);
     for k in ["energy", "piola", "cauchy", "principal_stretches", "fb"] {
         assert!(v.get(k).is_some(), "key {k}");
     }
     // tools/ref_sphere.py, general case (0.15, -0.05, -0.2): W = 0.002590107787565882066844918.
     let w = v["energy"].as_f64().unwrap();
-    assert!((w / 0.002590107787565882066844918 - 1.0).abs() < 1e-12, "{w}");
+    assert!(
+        (w / 0.002590107787565882066844918 - 1.0).abs() < 1e-12,
+        "{w}"
+    );
     assert_eq!(v["cauchy"].as_array().unwrap().len(), 3);
-    let v = json(&["stress", "--deformation", "1.05,0.3;0.02,0.9", "--eta", "0.2", "--eps-star", "0.5", "--json"]);
+    let v = json(&[
+        "stress",
+        "--deformation",
+        "1.05,0.3;0.02,0.9",
+        "--eta",
+        "0.2",
+        "--eps-star",
+        "0.5",
+        "--json",
+    ]);
     assert_eq!(v["piola"].as_array().unwrap().len(), 2);
     let (code, out, _) = run(&["stress", "--deformation", "1.1,0;0,0.9", "--law", "linear"]);
     assert_eq!(code, 0);
@@ -62,7 +91,16 @@ fn rheometers_and_saenopy() {
     for k in ["gamma", "energy", "dw_dgamma", "cauchy"] {
         assert!(v.get(k).is_some(), "key {k}");
     }
-    let mut a = vec!["extension", "--dim", "3", "--sweep", "3", "--max-gamma", "1.2", "--json"];
+    let mut a = vec![
+        "extension",
+        "--dim",
+        "3",
+        "--sweep",
+        "3",
+        "--max-gamma",
+        "1.2",
+        "--json",
+    ];
     a.extend_from_slice(&COLLAGEN);
     let v = json(&a);
     let pts = v["points"].as_array().unwrap();
@@ -81,16 +119,103 @@ fn rheometers_and_saenopy() {
 
 #[test]
 fn one_line_errors() {
-    refused(&["stress", "--deformation", "1,0;0,1", "--dim", "3", "--law", "linear"], "--deformation");
-    refused(&["stress", "--deformation", "1,0;0,-1", "--law", "linear"], "det F > 0");
-    refused(&["stress", "--deformation", "1,x;0,1", "--law", "linear"], "not a number");
-    refused(&["stress", "--deformation", "1.4,0;0,1", "--eta", "0.1", "--eps-star", "0.3"], "lock");
-    refused(&["uniaxial", "--stretch", "1.1", "--law", "saenopy", "--k", "-1"], "--k");
-    refused(&["uniaxial", "--stretch", "1.1", "--law", "saenopy"], "--k is required");
-    refused(&["uniaxial", "--stretch", "1.1", "--law", "saenopy", "--k", "1", "--d0", "0"], "--d0");
-    refused(&["uniaxial", "--stretch", "1.1", "--law", "saenopy", "--k", "1", "--lambda-s", "0.1"], "lambda_s and ds");
-    refused(&["uniaxial", "--stretch", "1.1", "--law", "saenopy", "--k", "1", "--eta", "0.5"], "drop --eta");
-    refused(&["uniaxial", "--stretch", "1.1", "--eta", "0.5", "--k", "1"], "--law saenopy");
-    refused(&["derive", "energy", "--law", "saenopy", "--k", "1"], "not available");
+    refused(
+        &[
+            "stress",
+            "--deformation",
+            "1,0;0,1",
+            "--dim",
+            "3",
+            "--law",
+            "linear",
+        ],
+        "--deformation",
+    );
+    refused(
+        &["stress", "--deformation", "1,0;0,-1", "--law", "linear"],
+        "det F > 0",
+    );
+    refused(
+        &["stress", "--deformation", "1,x;0,1", "--law", "linear"],
+        "not a number",
+    );
+    refused(
+        &[
+            "stress",
+            "--deformation",
+            "1.4,0;0,1",
+            "--eta",
+            "0.1",
+            "--eps-star",
+            "0.3",
+        ],
+        "lock",
+    );
+    refused(
+        &[
+            "uniaxial",
+            "--stretch",
+            "1.1",
+            "--law",
+            "saenopy",
+            "--k",
+            "-1",
+        ],
+        "--k",
+    );
+    refused(
+        &["uniaxial", "--stretch", "1.1", "--law", "saenopy"],
+        "--k is required",
+    );
+    refused(
+        &[
+            "uniaxial",
+            "--stretch",
+            "1.1",
+            "--law",
+            "saenopy",
+            "--k",
+            "1",
+            "--d0",
+            "0",
+        ],
+        "--d0",
+    );
+    refused(
+        &[
+            "uniaxial",
+            "--stretch",
+            "1.1",
+            "--law",
+            "saenopy",
+            "--k",
+            "1",
+            "--lambda-s",
+            "0.1",
+        ],
+        "lambda_s and ds",
+    );
+    refused(
+        &[
+            "uniaxial",
+            "--stretch",
+            "1.1",
+            "--law",
+            "saenopy",
+            "--k",
+            "1",
+            "--eta",
+            "0.5",
+        ],
+        "drop --eta",
+    );
+    refused(
+        &["uniaxial", "--stretch", "1.1", "--eta", "0.5", "--k", "1"],
+        "--law saenopy",
+    );
+    refused(
+        &["derive", "energy", "--law", "saenopy", "--k", "1"],
+        "not available",
+    );
     refused(&["extension", "--gamma", "0", "--law", "linear"], "--gamma");
 }

@@ -56,7 +56,9 @@ fn tension_and_energy_are_saenopys() {
     let law = collagen();
     let (k, d0, ls, ds) = (1645.0, 0.0008, 0.0075, 0.033);
     // Strains where the literal forms do not cancel badly (away from the starts of the branches).
-    for x in [-0.5, -0.05, -0.004, -0.002, 0.001, 0.005, 0.02, 0.1, 0.3, 0.6, 1.0] {
+    for x in [
+        -0.5, -0.05, -0.004, -0.002, 0.001, 0.005, 0.02, 0.1, 0.3, 0.6, 1.0,
+    ] {
         let (t, u) = saenopy_force_energy(k, d0, ls, ds, x);
         let tt = law.tension(x);
         let uu = law.energy(x);
@@ -120,11 +122,17 @@ fn parameters_are_checked() {
     assert_eq!(err(SaenopyLaw::new(f64::INFINITY, None, None, None)), "k");
     assert_eq!(err(SaenopyLaw::new(1.0, Some(0.0), None, None)), "d0");
     assert_eq!(err(SaenopyLaw::new(1.0, Some(f64::NAN), None, None)), "d0");
-    assert_eq!(err(SaenopyLaw::new(1.0, None, Some(-0.1), Some(0.1))), "lambda_s");
+    assert_eq!(
+        err(SaenopyLaw::new(1.0, None, Some(-0.1), Some(0.1))),
+        "lambda_s"
+    );
     assert_eq!(err(SaenopyLaw::new(1.0, None, Some(0.1), Some(0.0))), "ds");
     // The stiffening would overflow a double before unit strain.
     assert_eq!(err(SaenopyLaw::new(1.0, None, Some(0.0), Some(1e-3))), "ds");
-    assert_eq!(err(SaenopyLaw::new(1e306, None, Some(0.0), Some(0.01))), "k");
+    assert_eq!(
+        err(SaenopyLaw::new(1e306, None, Some(0.0), Some(0.01))),
+        "k"
+    );
     assert!(matches!(
         SaenopyLaw::new(1.0, None, Some(0.1), None),
         Err(FiberError::InvalidLaw { .. })
@@ -135,7 +143,12 @@ fn parameters_are_checked() {
 /// The mean of saenopy's energy over a Fibonacci lattice of `n` directions on the unit sphere.
 fn lattice_mean(law: &SaenopyLaw, l: [f64; 3], n: usize) -> f64 {
     let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
-    let (k, d0, ls, ds) = (law.k(), law.d0().unwrap(), law.lambda_s().unwrap(), law.ds().unwrap());
+    let (k, d0, ls, ds) = (
+        law.k(),
+        law.d0().unwrap(),
+        law.lambda_s().unwrap(),
+        law.ds().unwrap(),
+    );
     let mut sum = 0.0;
     for i in 0..n {
         let z = 1.0 - (2.0 * i as f64 + 1.0) / n as f64;
@@ -160,6 +173,9 @@ fn mean_over_directions_converges_to_the_orientation_average() {
         .collect();
     eprintln!("lattice errors {errs:?}");
     // The error falls at least like 1/N (a factor 8 per step, allowing a margin of 2).
-    assert!(errs[1] < errs[0] / 4.0 && errs[2] < errs[1] / 4.0, "{errs:?}");
+    assert!(
+        errs[1] < errs[0] / 4.0 && errs[2] < errs[1] / 4.0,
+        "{errs:?}"
+    );
     assert!(errs[2] < 1e-5, "{errs:?}");
 }

@@ -75,7 +75,12 @@ impl Worst {
     }
     fn check(&self, tol: f64) {
         eprintln!("WORST {:e} {}", self.0, self.1);
-        assert!(self.0 <= tol, "worst relative error {:e}: {}", self.0, self.1);
+        assert!(
+            self.0 <= tol,
+            "worst relative error {:e}: {}",
+            self.0,
+            self.1
+        );
     }
 }
 
@@ -89,9 +94,17 @@ fn axisymmetric_averages_match_reference() {
         let (ea, et) = (num(c, "ea").unwrap(), num(c, "et").unwrap());
         let r = axisymmetric(&law, kernel_of(c), ea, et).unwrap();
         // The stresses relative to the larger of the two (one may pass through zero).
-        let scale = num(c, "i_axis").unwrap().abs().max(num(c, "i_trans").unwrap().abs());
+        let scale = num(c, "i_axis")
+            .unwrap()
+            .abs()
+            .max(num(c, "i_trans").unwrap().abs());
         for (name, got, want, s) in [
-            ("energy", r.energy, num(c, "energy").unwrap(), num(c, "energy").unwrap().abs()),
+            (
+                "energy",
+                r.energy,
+                num(c, "energy").unwrap(),
+                num(c, "energy").unwrap().abs(),
+            ),
             ("i_axis", r.i[0], num(c, "i_axis").unwrap(), scale),
             ("i_trans", r.i[1], num(c, "i_trans").unwrap(), scale),
             ("fb", r.fb, num(c, "fb").unwrap(), 1.0),
@@ -115,7 +128,9 @@ fn general_averages_match_reference() {
         let r = principal(&law, kernel_of(c), [e[0], e[1], e[2]]).unwrap();
         let want = strs(c, "i");
         let scale = want.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-        worst.see(rel(r.energy, num(c, "energy").unwrap()), || format!("energy {c}"));
+        worst.see(rel(r.energy, num(c, "energy").unwrap()), || {
+            format!("energy {c}")
+        });
         worst.see((r.fb - num(c, "fb").unwrap()).abs(), || format!("fb {c}"));
         for k in 0..3 {
             worst.see(((r.i[k] - want[k]) / scale).abs(), || {
@@ -137,7 +152,9 @@ fn saenopy_circle_matches_reference() {
         let (w, i, fb) = principal_averages(&law, kernel_of(c), &e).unwrap();
         let want = strs(c, "i");
         let scale = want[0].abs().max(want[1].abs());
-        worst.see(rel(w, num(c, "energy").unwrap()), || format!("energy {c}: {w}"));
+        worst.see(rel(w, num(c, "energy").unwrap()), || {
+            format!("energy {c}: {w}")
+        });
         worst.see((fb - num(c, "fb").unwrap()).abs(), || format!("fb {c}"));
         for k in 0..2 {
             worst.see(((i[k] - want[k]) / scale).abs(), || {
@@ -168,7 +185,9 @@ fn deformation_gradients_match_reference() {
             })
             .collect();
         let st = stress_state(&law, Kernel::Virial, &f).unwrap();
-        worst.see(rel(st.energy, num(c, "energy").unwrap()), || format!("energy {c}"));
+        worst.see(rel(st.energy, num(c, "energy").unwrap()), || {
+            format!("energy {c}")
+        });
         worst.see((st.fb - num(c, "fb").unwrap()).abs(), || format!("fb {c}"));
         for key in ["piola", "cauchy"] {
             let want: Vec<Vec<f64>> = c[key]
@@ -183,7 +202,11 @@ fn deformation_gradients_match_reference() {
                         .collect()
                 })
                 .collect();
-            let got = if key == "piola" { &st.piola } else { &st.cauchy };
+            let got = if key == "piola" {
+                &st.piola
+            } else {
+                &st.cauchy
+            };
             let scale = want.iter().flatten().fold(0.0f64, |a, b| a.max(b.abs()));
             for (gr, wr) in got.iter().zip(&want) {
                 for (g, w) in gr.iter().zip(wr) {
@@ -205,14 +228,26 @@ fn material_linear_moduli_are_one_fifteenth() {
     assert!(rel(r.i[1] / e, 1.0 / 15.0) < 1e-7, "{}", r.i[1] / e);
     assert!(rel(r.i[2] / e, 1.0 / 15.0) < 1e-7);
     // Energy (lambda/2) tr(eps)^2 + mu eps:eps = (3/30) e^2.
-    assert!(rel(r.energy / (e * e), 0.1) < 1e-7, "{}", r.energy / (e * e));
+    assert!(
+        rel(r.energy / (e * e), 0.1) < 1e-7,
+        "{}",
+        r.energy / (e * e)
+    );
     // Shear: sigma_xy = 2 mu eps_xy = gamma/15.
     let g = 1e-6;
     let p = rheometer(&LinearLaw, Kernel::Virial, Dim::Three, Rheometer::Shear, g).unwrap();
-    assert!(rel(p.cauchy[0][1] / g, 1.0 / 15.0) < 1e-5, "{}", p.cauchy[0][1] / g);
+    assert!(
+        rel(p.cauchy[0][1] / g, 1.0 / 15.0) < 1e-5,
+        "{}",
+        p.cauchy[0][1] / g
+    );
     // 2D: lambda = mu = 1/8.
     let p = rheometer(&LinearLaw, Kernel::Virial, Dim::Two, Rheometer::Shear, g).unwrap();
-    assert!(rel(p.cauchy[0][1] / g, 1.0 / 8.0) < 1e-5, "{}", p.cauchy[0][1] / g);
+    assert!(
+        rel(p.cauchy[0][1] / g, 1.0 / 8.0) < 1e-5,
+        "{}",
+        p.cauchy[0][1] / g
+    );
 }
 
 #[test]
@@ -221,7 +256,9 @@ fn piola_is_the_energy_derivative() {
     // differences of W (general and axisymmetric; the paper's law and saenopy's).
     let laws: [AnyLaw; 2] = [
         PaperLaw::new(0.05, 0.3).unwrap().into(),
-        SaenopyLaw::new(2.0, Some(0.05), Some(0.1), Some(0.2)).unwrap().into(),
+        SaenopyLaw::new(2.0, Some(0.05), Some(0.1), Some(0.2))
+            .unwrap()
+            .into(),
     ];
     for law in &laws {
         for e in [[0.15, -0.05, -0.2], [0.2, -0.1, -0.1], [0.1, 0.05, -0.15]] {
@@ -236,7 +273,10 @@ fn piola_is_the_energy_derivative() {
                     e[k],
                 );
                 let want = (1.0 + e[k]) * base.i[k];
-                assert!(rel(dw, want) < 1e-11, "AD dW/dl_{k} {dw} vs l I {want} at {e:?}");
+                assert!(
+                    rel(dw, want) < 1e-11,
+                    "AD dW/dl_{k} {dw} vs l I {want} at {e:?}"
+                );
                 let h = 1e-5;
                 let w = |d: f64| {
                     let mut ee = e;
@@ -298,7 +338,12 @@ fn zero_principal_strain_takes_the_adaptive_outer_average() {
         .into();
     let z = principal(&law, Kernel::Virial, [0.05, 0.0, -0.04]).unwrap();
     let p = principal(&law, Kernel::Virial, [0.05, 1e-10, -0.04]).unwrap();
-    assert!(rel(z.energy, p.energy) < 1e-7, "{} vs {}", z.energy, p.energy);
+    assert!(
+        rel(z.energy, p.energy) < 1e-7,
+        "{} vs {}",
+        z.energy,
+        p.energy
+    );
     assert!(rel(z.i[0], p.i[0]) < 1e-7);
     let s = rheometer(&law, Kernel::Virial, Dim::Three, Rheometer::Shear, 0.1).unwrap();
     assert!(s.dw_dgamma > 0.0 && s.energy > 0.0);
@@ -322,12 +367,18 @@ fn bad_input_is_refused() {
     let f = vec![vec![1.0, 0.0], vec![0.0, -1.0]];
     assert!(matches!(
         stress_state(&law, Kernel::Virial, &f),
-        Err(FiberError::OutOfRange { name: "deformation", .. })
+        Err(FiberError::OutOfRange {
+            name: "deformation",
+            ..
+        })
     ));
     let f = vec![vec![1.0, 0.0, 0.0], vec![0.0, 1.0, 0.0]];
     assert!(matches!(
         stress_state(&law, Kernel::Virial, &f),
-        Err(FiberError::OutOfRange { name: "deformation", .. })
+        Err(FiberError::OutOfRange {
+            name: "deformation",
+            ..
+        })
     ));
     assert!(matches!(
         rheometer(&law, Kernel::Virial, Dim::Three, Rheometer::Extension, 0.0),

@@ -13,12 +13,20 @@ use fibernet::{AnyLaw, Dim, FiberError, LinearLaw, Model, PaperLaw, SaenopyLaw, 
 
 fn law_of(c: &serde_json::Value) -> AnyLaw {
     match c["law"].as_str().unwrap() {
-        "paper" => PaperLaw::new(num(c, "eta").unwrap(), num(c, "eps_star").unwrap_or(f64::INFINITY))
-            .unwrap()
-            .into(),
-        _ => SaenopyLaw::new(num(c, "k").unwrap(), num(c, "d0"), num(c, "lambda_s"), num(c, "ds"))
-            .unwrap()
-            .into(),
+        "paper" => PaperLaw::new(
+            num(c, "eta").unwrap(),
+            num(c, "eps_star").unwrap_or(f64::INFINITY),
+        )
+        .unwrap()
+        .into(),
+        _ => SaenopyLaw::new(
+            num(c, "k").unwrap(),
+            num(c, "d0"),
+            num(c, "lambda_s"),
+            num(c, "ds"),
+        )
+        .unwrap()
+        .into(),
     }
 }
 
@@ -36,7 +44,8 @@ fn points_match_reference() {
         } else {
             Stretch::Strain(v)
         };
-        let p = solve_uniaxial_sphere(&law, Kernel::Virial, input).unwrap();
+        let p = solve_uniaxial_sphere(&law, Kernel::Virial, input)
+            .unwrap_or_else(|e| panic!("{c}: {e}"));
         for (name, got, key) in [
             ("lambda_x", p.lambda_x, "lambda_x"),
             ("nu", p.nu, "nu"),
@@ -68,7 +77,12 @@ fn material_linear_limit_and_rate() {
     assert!(rel(t.nu, 0.25) < 1e-6 && rel(t.e_zz, 1.0 / 6.0) < 1e-6);
     assert!(rel(t.e_tangent, 1.0 / 6.0) < 1e-6);
     // The paper's law at small strain has eta = c(0-)/c(0+) < 1: nu above the linear 1/4.
-    let q = solve_uniaxial_sphere(&PaperLaw::new(0.05, 0.3).unwrap(), Kernel::Virial, Stretch::Strain(1e-6)).unwrap();
+    let q = solve_uniaxial_sphere(
+        &PaperLaw::new(0.05, 0.3).unwrap(),
+        Kernel::Virial,
+        Stretch::Strain(1e-6),
+    )
+    .unwrap();
     assert!(q.nu > 0.25);
 }
 
@@ -84,18 +98,36 @@ fn sides_are_traction_free_and_tangent_is_exact() {
         ];
         let st = stress_state(&law, Kernel::Virial, &f).unwrap();
         assert!(rel(st.cauchy[0][0], p.sigma_zz) < 1e-12);
-        assert!((st.cauchy[1][1] / st.cauchy[0][0]).abs() < 1e-13, "{:e}", st.cauchy[1][1]);
+        assert!(
+            (st.cauchy[1][1] / st.cauchy[0][0]).abs() < 1e-13,
+            "{:e}",
+            st.cauchy[1][1]
+        );
         // dSigma_zz/dlz along the path, by central differences of solved points.
         let h = 1e-6;
-        let s = |e: f64| solve_uniaxial_sphere(&law, Kernel::Virial, Stretch::Strain(e)).unwrap().sigma_zz;
+        let s = |e: f64| {
+            solve_uniaxial_sphere(&law, Kernel::Virial, Stretch::Strain(e))
+                .unwrap()
+                .sigma_zz
+        };
         let fd = (s(p.strain + h) - s(p.strain - h)) / (2.0 * h);
-        assert!(rel(p.e_tangent, fd) < AD_FD_RTOL, "AD {} vs FD {fd}", p.e_tangent);
+        assert!(
+            rel(p.e_tangent, fd) < AD_FD_RTOL,
+            "AD {} vs FD {fd}",
+            p.e_tangent
+        );
     }
 }
 
 #[test]
 fn s3_closed_form_matches_quadrature() {
-    for (lz, lx) in [(1.3, 0.8), (1.0 + 1e-9, 1.0 - 1e-9), (1.1, 1e-3), (0.9, 1.2), (1.05, 0.97)] {
+    for (lz, lx) in [
+        (1.3, 0.8),
+        (1.0 + 1e-9, 1.0 - 1e-9),
+        (1.1, 1e-3),
+        (0.9, 1.2),
+        (1.05, 0.97),
+    ] {
         let n = 200_000;
         let h = 1.0 / n as f64;
         let q: f64 = (0..n)
@@ -119,7 +151,9 @@ fn sweep_to_the_lock_and_errors() {
         assert!(w[1].lambda_x < w[0].lambda_x && w[1].s > w[0].s && w[1].sigma_zz > w[0].sigma_zz);
     }
     let model = Model::new(AnyLaw::from(law)).unwrap();
-    let p = model.uniaxial_in(Dim::Three, Stretch::Reduced(0.999)).unwrap();
+    let p = model
+        .uniaxial_in(Dim::Three, Stretch::Reduced(0.999))
+        .unwrap();
     assert!(p.lambda_x > 0.0 && p.lambda_x < pts[11].lambda_x);
     assert!(matches!(
         model.uniaxial_in(Dim::Three, Stretch::Axial(1.3)),

@@ -328,7 +328,10 @@ impl LawArgs {
     /// commands that are written for the paper's law only (derive, network).
     fn law(&self) -> Result<PaperLaw, UserError> {
         if self.law != LawName::Saenopy
-            && (self.k.is_some() || self.d0.is_some() || self.lambda_s.is_some() || self.ds.is_some())
+            && (self.k.is_some()
+                || self.d0.is_some()
+                || self.lambda_s.is_some()
+                || self.ds.is_some())
         {
             return Err(UserError(
                 "--k, --d0, --lambda-s, --ds belong to --law saenopy".into(),

@@ -61,7 +61,11 @@ fn parse_matrix(text: &str, n: usize) -> Result<Vec<Vec<f64>>, UserError> {
     } else {
         "\"F11,F12,F13;F21,F22,F23;F31,F32,F33\""
     };
-    let bad = |why: String| UserError(format!("--deformation must be {n} x {n} as {shape} (--dim {n}): {why}"));
+    let bad = |why: String| {
+        UserError(format!(
+            "--deformation must be {n} x {n} as {shape} (--dim {n}): {why}"
+        ))
+    };
     let rows: Vec<&str> = text.split(';').collect();
     if rows.len() != n {
         return Err(bad(format!("got {} rows", rows.len())));

@@ -121,10 +121,20 @@ fn inner<L: FiberLaw, D: Number>(
         }
     });
     // The integrand at c, given also 1 - c (exact near c = 1, where it is the variable).
-    let eval = |c: D, omc: D| -> [D; 3] {
+    // Next to the crossover |m|^2 - 1 = (E_a - E_t)(c - c0)(c + c0), exact relative to the
+    // distance from the cone (formed as E_t + (E_a - E_t) c^2 it carries an absolute rounding of
+    // E_t, which the exponential buckled stiffness of saenopy's law turns into noise).
+    let has_cone = c0r > 0.0 && c0r < 1.0;
+    let eval = |c: D, omc: D, dc0: D| -> [D; 3] {
         let c2 = c * c;
         let s2 = omc * (-omc + 2.0); // 1 - c^2
-        let (mm, m, e) = if deep {
+        let near_cone = has_cone && (dc0.re().abs() < 0.5 * c0r);
+        let (mm, m, e) = if near_cone {
+            let g = diff * dc0 * (c + c0);
+            let mm = g + 1.0;
+            let m = mm.sqrt();
+            (mm, m, g / (m + 1.0))
+        } else if deep {
             let mm = la2 * c2 + lt2 * s2;
             let m = mm.sqrt();
             (mm, m, m - 1.0)
@@ -160,10 +170,13 @@ fn inner<L: FiberLaw, D: Number>(
     let last = breaks[n - 2];
     let mut r = [D::zero(); 3];
     if n > 2 {
-        r = adaptive::integrate(&breaks[..n - 1], INNER_RTOL, &mut |c: D| eval(c, -c + 1.0))?;
+        r = adaptive::integrate(&breaks[..n - 1], INNER_RTOL, &mut |c: D| {
+            eval(c, -c + 1.0, c - c0)
+        })?;
     }
+    let omc0 = -c0 + 1.0;
     let top = adaptive::integrate(&[D::zero(), -last + 1.0], INNER_RTOL, &mut |u: D| {
-        eval(-u + 1.0, u)
+        eval(-u + 1.0, u, omc0 - u)
     })?;
     Ok([r[0] + top[0], r[1] + top[1], r[2] + top[2], fb])
 }
@@ -230,7 +243,14 @@ pub fn axisymmetric<L: FiberLaw, D: Number>(
 ) -> Result<SphereAverages<D>, FiberError> {
     validate(law, &[ea, et, et])?;
     let (la, lt) = (ea + 1.0, et + 1.0);
-    let [w, ja, jt, fb] = inner(law, kernel, ea * (ea + 2.0), et * (et + 2.0), la * la, lt * lt)?;
+    let [w, ja, jt, fb] = inner(
+        law,
+        kernel,
+        ea * (ea + 2.0),
+        et * (et + 2.0),
+        la * la,
+        lt * lt,
+    )?;
     let half = jt * 0.5;
     Ok(SphereAverages {
         energy: w,
@@ -251,7 +271,11 @@ pub fn principal<L: FiberLaw, D: Number>(
     e: [D; 3],
 ) -> Result<SphereAverages<D>, FiberError> {
     validate(law, &e)?;
-    let big: [D; 3] = [e[0] * (e[0] + 2.0), e[1] * (e[1] + 2.0), e[2] * (e[2] + 2.0)];
+    let big: [D; 3] = [
+        e[0] * (e[0] + 2.0),
+        e[1] * (e[1] + 2.0),
+        e[2] * (e[2] + 2.0),
+    ];
     let sq: [D; 3] = std::array::from_fn(|i| (e[i] + 1.0) * (e[i] + 1.0));
     let r = [big[0].re(), big[1].re(), big[2].re()];
     // The axis: the odd one of an equal pair, else the one whose sign differs from the others.
@@ -273,9 +297,7 @@ pub fn principal<L: FiberLaw, D: Number>(
             (0..3).find(|&i| r[i] < 0.0).unwrap_or(0)
         } else {
             // One sign throughout (or zeros): the largest stretch, whose lock layer then sits at c = 1.
-            (0..3)
-                .max_by(|&i, &j| r[i].total_cmp(&r[j]))
-                .unwrap_or(0)
+            (0..3).max_by(|&i, &j| r[i].total_cmp(&r[j])).unwrap_or(0)
         }
     };
     let (b, c) = match axis {
@@ -316,18 +338,24 @@ pub fn principal<L: FiberLaw, D: Number>(
     let kink_phi = law.taut_kink().and_then(|es| {
         let big_s = es * (2.0 + es);
         let (lo, hi) = (r[b].min(r[c]), r[b].max(r[c]));
-        (lo < big_s && big_s < hi)
-            .then(|| ((-big[c] + big_s) / (big[b] - big[c])).sqrt().acos())
+        (lo < big_s && big_s < hi).then(|| ((-big[c] + big_s) / (big[b] - big[c])).sqrt().acos())
     });
     if let Some(phi_s) = kink_phi {
-        return outer_adaptive(&[D::zero(), phi_s, D::from(std::f64::consts::FRAC_PI_2)], out, axis, b, c, |phi| {
-            let (s, co) = phi.sin_cos();
-            let (c2, s2) = (co * co, s * s);
-            let et = big[b] * c2 + big[c] * s2;
-            let lt2 = sq[b] * c2 + sq[c] * s2;
-            let [w, ja, jt, fb] = inner(law, kernel, big[axis], et, sq[axis], lt2)?;
-            Ok([w, ja, jt * c2, jt * s2, fb])
-        });
+        return outer_adaptive(
+            &[D::zero(), phi_s, D::from(std::f64::consts::FRAC_PI_2)],
+            out,
+            axis,
+            b,
+            c,
+            |phi| {
+                let (s, co) = phi.sin_cos();
+                let (c2, s2) = (co * co, s * s);
+                let et = big[b] * c2 + big[c] * s2;
+                let lt2 = sq[b] * c2 + sq[c] * s2;
+                let [w, ja, jt, fb] = inner(law, kernel, big[axis], et, sq[axis], lt2)?;
+                Ok([w, ja, jt * c2, jt * s2, fb])
+            },
+        );
     }
     let mut sum = [D::zero(); 5];
     add(&mut sum, node(0.0)?, 0.5);

@@ -33,11 +33,7 @@ struct Panel<D, const K: usize> {
     abs: [f64; K],
 }
 
-fn rule<D: Number, const K: usize>(
-    lo: D,
-    hi: D,
-    f: &mut impl FnMut(D) -> [D; K],
-) -> Panel<D, K> {
+fn rule<D: Number, const K: usize>(lo: D, hi: D, f: &mut impl FnMut(D) -> [D; K]) -> Panel<D, K> {
     let half = (hi - lo) * 0.5;
     let mid = (hi + lo) * 0.5;
     let mut q = [D::zero(); K];
@@ -87,7 +83,11 @@ pub fn integrate<D: Number, const K: usize>(
         if panels > MAX_PANELS {
             return Err(FiberError::NoConvergence {
                 solver: "adaptive quadrature",
-                reason: format!("more than {MAX_PANELS} panels"),
+                reason: format!(
+                    "more than {MAX_PANELS} panels (still refining at [{:e}, {:e}])",
+                    p.lo.re(),
+                    p.hi.re()
+                ),
             });
         }
         let mid = (p.lo + p.hi) * 0.5;
@@ -167,9 +167,11 @@ mod tests {
         let p = 0.3;
         let (v, d) = first_derivative(
             |p: Dual64| {
-                integrate(&[Dual64::from(0.0), p, Dual64::from(1.0)], 1e-14, &mut |x| {
-                    [if x.re < p.re { p - x } else { x - p }]
-                })
+                integrate(
+                    &[Dual64::from(0.0), p, Dual64::from(1.0)],
+                    1e-14,
+                    &mut |x| [if x.re < p.re { p - x } else { x - p }],
+                )
                 .unwrap()[0]
             },
             p,

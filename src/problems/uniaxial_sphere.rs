@@ -21,7 +21,7 @@ use crate::error::FiberError;
 use crate::kernel::Kernel;
 use crate::kernel::sphere::axisymmetric;
 use crate::law::FiberLaw;
-use crate::numeric::roots::{GenericResidual, Tolerance, newton_in_bracket, Ad};
+use crate::numeric::roots::{Ad, GenericResidual, Tolerance, newton_in_bracket};
 use crate::problems::uniaxial::{Stretch, UniaxialPoint, resolve};
 use num_dual::{Dual64, DualNum};
 
