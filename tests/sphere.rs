@@ -4,6 +4,9 @@
 //! near the lock included (issue 12); the material-linear constants of MODEL.md §10
 //! (lambda = mu = 1/15); AD derivatives against central differences.
 
+// Components of the kernel's outputs and of the reference are compared index by index.
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 use common::{AD_FD_RTOL, STRESS_RTOL, load, num, rel};
 use fibernet::kernel::Kernel;

@@ -165,7 +165,7 @@ pub fn stress_state<L: FiberLaw>(
     }
     let fm = DMatrix::from_fn(n, n, |i, j| f[i][j]);
     let j = fm.determinant();
-    if !(j > 0.0) {
+    if j.is_nan() || j <= 0.0 {
         return Err(FiberError::OutOfRange {
             name: "deformation",
             range: "matrices with det F > 0",
@@ -312,6 +312,7 @@ pub fn rheometer<L: FiberLaw>(
 ///
 /// # Errors
 /// As [`principal_averages`].
+#[allow(clippy::needless_range_loop)] // a column of the matrix per dual direction
 pub fn principal_tangent<L: FiberLaw>(
     law: &L,
     kernel: Kernel,

@@ -12,6 +12,9 @@
 //! (a kink of the integrand that moves with the parameters stays at a panel end, so the
 //! derivatives are integrated as accurately as the values).
 
+// The loops run over the K components of several parallel arrays at once.
+#![allow(clippy::needless_range_loop)]
+
 use crate::Number;
 use crate::error::FiberError;
 use crate::numeric::quadrature::gauss_legendre;
