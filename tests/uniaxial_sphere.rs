@@ -164,3 +164,25 @@ fn sweep_to_the_lock_and_errors() {
         Err(FiberError::ReducedOutOfRange { .. })
     ));
 }
+
+#[test]
+fn small_strain_closed_forms_match_the_solver() {
+    // analytic::sphere: nu_c, E0_zz from the quintic 1 - 5 c0^2 + (1 - eta) c0^3 (5 - c0^2) = 0
+    // (derivation in the module docs), against solved points at small strain, with the rate
+    // (the deviation halves with the strain).
+    use fibernet::analytic::sphere::{e0_zz, nu_c};
+    for eta in [0.05, 0.3, 0.7, 1.0] {
+        let law = PaperLaw::new(eta, f64::INFINITY).unwrap();
+        let p = |e: f64| solve_uniaxial_sphere(&law, Kernel::Virial, Stretch::Strain(e)).unwrap();
+        let (nu, e0) = (nu_c(eta).unwrap(), e0_zz(eta).unwrap());
+        let (a, b) = (p(2e-4), p(1e-4));
+        let (da, db) = (a.nu - nu, b.nu - nu);
+        assert!(rel(da / db, 2.0) < 2e-2, "eta {eta}: nu deviations {da} {db}");
+        let (ea, eb) = (a.e_zz - e0, b.e_zz - e0);
+        assert!(rel(ea / eb, 2.0) < 2e-2, "eta {eta}: E deviations {ea} {eb}");
+        let t = p(1e-8);
+        assert!(rel(t.nu, nu) < 1e-6, "eta {eta}: {} vs {nu}", t.nu);
+        assert!(rel(t.e_zz, e0) < 1e-6, "eta {eta}: {} vs {e0}", t.e_zz);
+    }
+    assert!(matches!(nu_c(0.0), Err(FiberError::EtaOutOfRange { .. })));
+}

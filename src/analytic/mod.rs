@@ -8,9 +8,11 @@
 //! * [`far_field`]: the far-field exponent `n(eta)` of the cell (eq:ff_beta) and the decay laws.
 //! * [`limits`]: every limit of one law at once (`fibernet limits`).
 //! * [`lock`]: limits at the stiffening lock (eq:nuinf and the buckled fraction there).
+//! * [`sphere`]: the 3D small-strain closed forms (`nu_c`, `E0_zz`, a quintic in `cos alpha0`).
 
 pub mod eta_laws;
 pub mod far_field;
 pub mod limits;
 pub mod lock;
 pub mod small_strain;
+pub mod sphere;

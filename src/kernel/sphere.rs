@@ -39,8 +39,13 @@ use crate::kinematics::MAX_STRAIN;
 use crate::law::FiberLaw;
 use crate::numeric::adaptive;
 
-/// Relative accuracy of each inner integral.
-const INNER_RTOL: f64 = 1e-14;
+/// The panel test of each inner integral: a panel is accepted when its 16-point value and the sum
+/// on its halves agree to this fraction of the integral's norm (shared by width). The accepted
+/// halves are far more accurate than the difference tested: on a piece where the integrand is
+/// analytic (every piece: the kinks are breakpoints) halving a panel squares the convergence
+/// factor of the rule, so a difference of `1e-10` leaves an error below `1e-16` (the references
+/// confirm `<= 1e-15`, `tests/sphere.rs`).
+const INNER_RTOL: f64 = 1e-10;
 /// Relative accuracy of the outer (phi) average.
 const OUTER_RTOL: f64 = 2e-14;
 /// Largest number of trapezoidal outer nodes before the adaptive fallback.
@@ -380,7 +385,7 @@ pub fn principal<L: FiberLaw, D: Number>(
             };
             (mean[k].re() - prev[k].re()).abs() <= OUTER_RTOL * scale
         });
-        if conv && n >= 8 {
+        if conv && n >= 4 {
             out.energy = mean[0];
             out.i[axis] = mean[1];
             out.i[b] = mean[2];

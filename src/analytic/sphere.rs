@@ -1,0 +1,88 @@
+//! Small-strain closed forms of uniaxial stretch in three dimensions (MODEL.md §10,
+//! `docs/NUMERICS.md` §9): the crossover cone, `nu_c(eta)`, `E0_zz(eta)`.
+//!
+//! At small strain `e` along the axis and `-nu e` across it, a fiber at `c = cos theta` from the
+//! axis has strain `e (c^2 - nu (1 - c^2))`; it is taut outside the crossover cone
+//! `c0^2 = nu/(1 + nu)` (so `nu = c0^2/(1 - c0^2)`, `c0 = cos alpha0`), with stiffness 1 there and
+//! `eta` inside. The transverse stress `<T n_x^2>` vanishes when
+//! `int_{c0}^1 f + eta int_0^{c0} f = 0`, `f = (c^2 - c0^2)(1 - c^2)`, which is the quintic
+//!
+//! ```text
+//! 1 - 5 c0^2 + (1 - eta) c0^3 (5 - c0^2) = 0,
+//! ```
+//!
+//! algebraic in `cos alpha0` (the sphere's `sin theta dtheta = -dc` makes every integral a
+//! polynomial, where the circle's gives `A`, `B` with `alpha0` and its sines). With it
+//!
+//! ```text
+//! E0_zz = [1/5 - c0^2/3 + (1 - eta) (2/15) c0^5] / (1 - c0^2),
+//! ```
+//!
+//! in units of the taut stiffness. Material-linear (`eta = 1`): `c0^2 = 1/5`, `nu = 1/4`,
+//! `E0_zz = 1/6`.
+
+use crate::error::FiberError;
+
+/// `p(c) = 1 - 5 c^2 + (1 - eta) c^3 (5 - c^2)` (module docs).
+fn quintic(eta: f64, c: f64) -> f64 {
+    let c2 = c * c;
+    1.0 - 5.0 * c2 + (1.0 - eta) * c2 * c * (5.0 - c2)
+}
+
+/// `cos alpha0` of the small-strain crossover cone in 3D: the root in `(0, 1)` of the quintic
+/// (module docs), by bisection to the last bit (`p(0) = 1 > 0`, `p(1) = -4 eta < 0`).
+///
+/// ```
+/// let c0 = fibernet::analytic::sphere::cos_alpha0_c(1.0).unwrap();
+/// approx::assert_relative_eq!(c0 * c0, 0.2, max_relative = 1e-15);
+/// ```
+///
+/// # Errors
+/// [`FiberError::EtaOutOfRange`] for `eta` outside `(0, 1]` or NaN.
+pub fn cos_alpha0_c(eta: f64) -> Result<f64, FiberError> {
+    if eta.is_nan() || eta <= 0.0 || eta > 1.0 {
+        return Err(FiberError::EtaOutOfRange { eta });
+    }
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if quintic(eta, mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(0.5 * (lo + hi))
+}
+
+/// The 3D small-strain Poisson ratio `nu_c = c0^2/(1 - c0^2)` (module docs); `1/4` at `eta = 1`.
+///
+/// ```
+/// approx::assert_relative_eq!(fibernet::analytic::sphere::nu_c(1.0).unwrap(), 0.25, max_relative = 1e-14);
+/// ```
+///
+/// # Errors
+/// As [`cos_alpha0_c`].
+pub fn nu_c(eta: f64) -> Result<f64, FiberError> {
+    let c0 = cos_alpha0_c(eta)?;
+    let c2 = c0 * c0;
+    Ok(c2 / ((1.0 - c0) * (1.0 + c0)))
+}
+
+/// The 3D small-strain modulus `E0_zz(eta)` per unit taut stiffness (module docs); `1/6` at
+/// `eta = 1`.
+///
+/// ```
+/// approx::assert_relative_eq!(fibernet::analytic::sphere::e0_zz(1.0).unwrap(), 1.0 / 6.0, max_relative = 1e-14);
+/// ```
+///
+/// # Errors
+/// As [`cos_alpha0_c`].
+pub fn e0_zz(eta: f64) -> Result<f64, FiberError> {
+    let c0 = cos_alpha0_c(eta)?;
+    let c2 = c0 * c0;
+    Ok((0.2 - c2 / 3.0 + (1.0 - eta) * (2.0 / 15.0) * c2 * c2 * c0) / ((1.0 - c0) * (1.0 + c0)))
+}
