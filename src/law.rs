@@ -213,6 +213,18 @@ pub fn check_law<L: FiberLaw>(law: &L) -> Result<(), FiberError> {
     Ok(())
 }
 
+/// The coefficients `(k + 1)/(k + 2)`, `k = 0..25`, of the paper law's energy series (computed
+/// once, by the same divisions, so the values are those of the loop that divided per node).
+const PAPER_ENERGY_SERIES: [f64; 25] = {
+    let mut c = [0.0; 25];
+    let mut k = 0;
+    while k < 25 {
+        c[k] = (k as f64 + 1.0) / (k as f64 + 2.0);
+        k += 1;
+    }
+    c
+};
+
 /// The paper's law (eq:cell_T): `T = eta e` for `e < 0`, `T = e/(1 - e/eps*)^2` for
 /// `0 <= e < eps*`.
 ///
@@ -305,8 +317,8 @@ impl FiberLaw for PaperLaw {
         let es2 = self.eps_star * self.eps_star;
         if u.re() < 0.2 {
             let mut acc = D::zero();
-            for k in (0..25).rev() {
-                acc = acc * u + (k as f64 + 1.0) / (k as f64 + 2.0);
+            for c in PAPER_ENERGY_SERIES.iter().rev() {
+                acc = acc * u + *c;
             }
             // e^2 rather than eps*^2 u^2: eps*^2 overflows for eps* above 1e154.
             return acc * e * e;

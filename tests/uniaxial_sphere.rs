@@ -177,9 +177,15 @@ fn small_strain_closed_forms_match_the_solver() {
         let (nu, e0) = (nu_c(eta).unwrap(), e0_zz(eta).unwrap());
         let (a, b) = (p(2e-4), p(1e-4));
         let (da, db) = (a.nu - nu, b.nu - nu);
-        assert!(rel(da / db, 2.0) < 2e-2, "eta {eta}: nu deviations {da} {db}");
+        assert!(
+            rel(da / db, 2.0) < 2e-2,
+            "eta {eta}: nu deviations {da} {db}"
+        );
         let (ea, eb) = (a.e_zz - e0, b.e_zz - e0);
-        assert!(rel(ea / eb, 2.0) < 2e-2, "eta {eta}: E deviations {ea} {eb}");
+        assert!(
+            rel(ea / eb, 2.0) < 2e-2,
+            "eta {eta}: E deviations {ea} {eb}"
+        );
         let t = p(1e-8);
         assert!(rel(t.nu, nu) < 1e-6, "eta {eta}: {} vs {nu}", t.nu);
         assert!(rel(t.e_zz, e0) < 1e-6, "eta {eta}: {} vs {e0}", t.e_zz);

@@ -76,6 +76,21 @@ fn inner<L: FiberLaw, D: Number>(
     la2: D,
     lt2: D,
 ) -> Result<[D; 4], FiberError> {
+    inner_with(law, kernel, ea_big, et_big, la2, lt2, true)
+}
+
+/// [`inner`], with the energy (component 0) left at zero unless `with_energy` (the stress alone,
+/// for the uniaxial solver, costs less).
+#[allow(clippy::too_many_arguments)]
+fn inner_with<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    ea_big: D,
+    et_big: D,
+    la2: D,
+    lt2: D,
+    with_energy: bool,
+) -> Result<[D; 4], FiberError> {
     let (a, t) = (ea_big.re(), et_big.re());
     let diff = ea_big - et_big;
     // Which side of the crossover cone is taut: taut_low means taut for c < c0.
@@ -162,10 +177,11 @@ fn inner<L: FiberLaw, D: Number>(
                 g0 - diff * c2 / (lt + m)
             }
         });
-        let (tension, energy) = if taut {
-            (e * law.taut_ratio(e, gap), law.energy_with_gap(e, gap))
-        } else {
-            (e * law.buckled_ratio(e), law.energy(e))
+        let (tension, energy) = match (taut, with_energy) {
+            (true, true) => (e * law.taut_ratio(e, gap), law.energy_with_gap(e, gap)),
+            (true, false) => (e * law.taut_ratio(e, gap), D::zero()),
+            (false, true) => (e * law.buckled_ratio(e), law.energy(e)),
+            (false, false) => (e * law.buckled_ratio(e), D::zero()),
         };
         let f = if unit { tension / mm } else { tension / m };
         [energy, f * c2, f * s2]
@@ -262,6 +278,31 @@ pub fn axisymmetric<L: FiberLaw, D: Number>(
         i: [ja, half, half],
         fb,
     })
+}
+
+/// The stress averages `[I_axis, I_trans, fb]` of an axisymmetric deformation, as
+/// [`axisymmetric`] without the energy (the uniaxial solver's residual).
+///
+/// # Errors
+/// As [`axisymmetric`].
+pub fn axisymmetric_stress<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    ea: D,
+    et: D,
+) -> Result<[D; 3], FiberError> {
+    validate(law, &[ea, et, et])?;
+    let (la, lt) = (ea + 1.0, et + 1.0);
+    let [_, ja, jt, fb] = inner_with(
+        law,
+        kernel,
+        ea * (ea + 2.0),
+        et * (et + 2.0),
+        la * la,
+        lt * lt,
+        false,
+    )?;
+    Ok([ja, jt * 0.5, fb])
 }
 
 /// The averages of a deformation with principal strains `e = [e1, e2, e3]` (any order): one

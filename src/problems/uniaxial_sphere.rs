@@ -19,7 +19,7 @@
 use crate::Number;
 use crate::error::FiberError;
 use crate::kernel::Kernel;
-use crate::kernel::sphere::axisymmetric;
+use crate::kernel::sphere::axisymmetric_stress;
 use crate::law::FiberLaw;
 use crate::numeric::roots::{Ad, GenericResidual, Tolerance, newton_in_bracket};
 use crate::problems::uniaxial::{Stretch, UniaxialPoint, resolve};
@@ -37,7 +37,7 @@ struct Lateral<'a, L> {
 
 impl<L: FiberLaw> GenericResidual for Lateral<'_, L> {
     fn residual<D: Number>(&self, x: D) -> Result<D, FiberError> {
-        Ok(axisymmetric(self.law, self.kernel, D::from(self.e1), x.exp_m1())?.i[1])
+        Ok(axisymmetric_stress(self.law, self.kernel, D::from(self.e1), x.exp_m1())?[1])
     }
 }
 
@@ -129,18 +129,17 @@ fn assemble<L: FiberLaw>(
     let et = x.exp_m1();
     // Partials of I_t and of Sigma_zz = (lz/lx^2) I_a in e1 and in x, by dual numbers.
     let sigma = |e: Dual64, xx: Dual64| -> Result<(Dual64, Dual64), FiberError> {
-        let r = axisymmetric(law, kernel, e, xx.exp_m1())?;
-        Ok((r.i[1], (e + 1.0) * (xx * -2.0).exp() * r.i[0]))
+        let r = axisymmetric_stress(law, kernel, e, xx.exp_m1())?;
+        Ok((r[1], (e + 1.0) * (xx * -2.0).exp() * r[0]))
     };
     let (it_e, sz_e) = sigma(Dual64::from(e1).derivative(), Dual64::from(x))?;
     let (it_x, sz_x) = sigma(Dual64::from(e1), Dual64::from(x).derivative())?;
     let dx_de = -it_e.eps / it_x.eps;
     let s_zz = sz_e.re;
     let tangent = sz_e.eps + sz_x.eps * dx_de;
-    let r = axisymmetric(law, kernel, e1, et)?;
+    let fb = axisymmetric_stress(law, kernel, e1, et)?[2];
     let ln_k = e1.ln_1p() - x;
     let ln_rho = -e1.ln_1p() - 2.0 * x;
-    let fb = r.fb;
     let ln = |v: f64| if v > 0.0 { v.ln() } else { f64::NAN };
     let point = UniaxialPoint {
         stretch: lz,
