@@ -20,12 +20,16 @@ use crate::asymptotic::near_lock::{NearLock, near_lock};
 use crate::asymptotic::series::{SmallStretchSeries, small_stretch_series};
 use crate::error::{FiberError, not_nan};
 use crate::kernel::Kernel;
+use crate::kernel::general::{
+    Dim, Rheometer, RheometerPoint, StressState, rheometer, stress_state,
+};
 use crate::kernel::stress::{Stress, stress};
 use crate::kinematics::Deformation;
 use crate::law::{FiberLaw, Law, check_law};
 use crate::network::{Network, NetworkSweep, NetworkUniaxialOptions, network_uniaxial};
 use crate::problems::cell::{CellFields, CellSolution, solve_cell, traction_curve};
 use crate::problems::uniaxial::{UniaxialPoint, solve_uniaxial, sweep_uniaxial_with_progress};
+use crate::problems::uniaxial_sphere::{solve_uniaxial_sphere, sweep_uniaxial_sphere};
 use serde::Serialize;
 
 pub use crate::problems::cell::{CellLoad, CellOptions, Outer};
@@ -135,6 +139,73 @@ impl<L: FiberLaw + Clone> Model<L> {
         let s = stress(&self.law, self.kernel, &Deformation::from_stretches(l1, l2))?;
         not_nan(s.s11 + s.s22, "the stress")?;
         Ok(s)
+    }
+
+    /// The stress of a deformation gradient `F` (2 x 2 or 3 x 3, row-major; the dimension is its
+    /// size): `W`, the Piola and Cauchy stresses, principal stretches, buckled fraction.
+    ///
+    /// # Errors
+    /// As [`crate::kernel::general::stress_state`].
+    pub fn stress_state(&self, f: &[Vec<f64>]) -> Result<StressState, FiberError> {
+        stress_state(&self.law, self.kernel, f)
+    }
+
+    /// Simple shear `F = I + gamma e_x e_y` or extension `F = diag(gamma, 1, 1)` in `dim`
+    /// dimensions, with `dW/dgamma`.
+    ///
+    /// # Errors
+    /// As [`crate::kernel::general::rheometer`].
+    pub fn rheometer(
+        &self,
+        dim: Dim,
+        kind: Rheometer,
+        gamma: f64,
+    ) -> Result<RheometerPoint, FiberError> {
+        let p = rheometer(&self.law, self.kernel, dim, kind, gamma)?;
+        not_nan(p.dw_dgamma + p.energy, "the rheometer stress")?;
+        Ok(p)
+    }
+
+    /// Uniaxial stretch with traction-free sides in `dim` dimensions (3D: both lateral stretches
+    /// free and equal; the field `s` is then `S3 = <P2(cos theta)>`).
+    ///
+    /// # Errors
+    /// As [`Model::uniaxial`] (2D) or
+    /// [`crate::problems::uniaxial_sphere::solve_uniaxial_sphere`] (3D).
+    pub fn uniaxial_in(&self, dim: Dim, stretch: Stretch) -> Result<UniaxialPoint, FiberError> {
+        match dim {
+            Dim::Two => self.uniaxial(stretch),
+            Dim::Three => check_point(solve_uniaxial_sphere(&self.law, self.kernel, stretch)?),
+        }
+    }
+
+    /// A uniaxial sweep in `dim` dimensions (as [`Model::sweep`]).
+    ///
+    /// # Errors
+    /// As [`Model::sweep`].
+    pub fn sweep_in(
+        &self,
+        dim: Dim,
+        opts: &SweepOptions,
+    ) -> Result<Vec<UniaxialPoint>, FiberError> {
+        if dim == Dim::Two {
+            return self.sweep(opts);
+        }
+        let scale = match (opts.max_strain, self.law.lock_strain()) {
+            (Some(s), _) => s,
+            (None, Some(es)) => es,
+            (None, None) => {
+                return Err(FiberError::OutOfRange {
+                    name: "max_strain",
+                    range: "(0, inf) (required for a law without a lock)",
+                    value: f64::NAN,
+                });
+            }
+        };
+        sweep_uniaxial_sphere(&self.law, self.kernel, opts.points, scale)?
+            .into_iter()
+            .map(check_point)
+            .collect()
     }
 
     /// Uniaxial stretch with traction-free sides at one axial stretch.

@@ -18,7 +18,7 @@ fn s11_s22(law: &PaperLaw, kernel: Kernel, l1: f64, l2: f64) -> (f64, f64) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, .. ProptestConfig::default() })]
+    #![proptest_config(common::proptest_config(64))]
 
     #[test]
     fn tangent_stiffness_matches_central_differences(

@@ -317,3 +317,35 @@ fn bad_input_and_unreachable_loads() {
         "{r:?}"
     );
 }
+
+#[test]
+fn tiny_loads_keep_a_tiny_locks_nonlinearity() {
+    // eps* = 5.5e-112, far below the tiny-load threshold 1e-100: the answer at traction 5e-218
+    // (scaled from 1e-100 with the law rescaled) must be the direct solve at 5e-130 (where
+    // T/eps* ~ 1e-18: linear) scaled by 1e-88, on the disc and on the sheet, both kernels.
+    // (Scaling without rescaling the law gave a contraction 1.5e-227, 13 500 times too small.)
+    let law = PaperLaw::new(1.0, 5.5e-112).unwrap();
+    let opts = CellOptions {
+        points: 3,
+        r_max: 10.0,
+        ..CellOptions::default()
+    };
+    for kernel in [Kernel::Virial, Kernel::Unit] {
+        for outer in [Outer::Fixed(55.0), Outer::Infinite] {
+            let tiny = solve_cell(&law, kernel, CellLoad::Traction(5e-218), outer, &opts).unwrap();
+            let direct =
+                solve_cell(&law, kernel, CellLoad::Traction(5e-130), outer, &opts).unwrap();
+            assert!(
+                rel(tiny.contraction, direct.contraction * 1e-88) < 1e-12,
+                "{kernel:?} {outer:?}: {} vs {}",
+                tiny.contraction,
+                direct.contraction * 1e-88
+            );
+            for (a, b) in tiny.fields.u.iter().zip(&direct.fields.u) {
+                assert!(rel(*a, b * 1e-88) < 1e-10, "u {a} vs {}", b * 1e-88);
+            }
+            assert!(rel(tiny.fields.sigma_rr[0], 5e-218) < 1e-12);
+            assert!(rel(tiny.fields.u[0], -tiny.contraction) < 1e-12);
+        }
+    }
+}

@@ -8,6 +8,7 @@
 use fibernet::{
     CellLoad, CellOptions, FiberError, Kernel, Law, Model, Outer, PaperLaw, Stretch, UniaxialPoint,
 };
+mod common;
 use proptest::prelude::*;
 
 /// A number `10^x`.
@@ -101,7 +102,7 @@ fn check_point(p: &UniaxialPoint) -> Result<(), String> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 300, .. ProptestConfig::default() })]
+    #![proptest_config(common::proptest_config(300))]
 
     #[test]
     fn uniaxial_points_anywhere_answer_consistently_or_refuse(
@@ -125,7 +126,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 40, .. ProptestConfig::default() })]
+    #![proptest_config(common::proptest_config(40))]
 
     #[test]
     fn cell_fields_meet_the_boundary_values(

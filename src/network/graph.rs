@@ -1,4 +1,4 @@
-//! The discrete network (docs/NETWORK.md §1, MODEL.md §9): reference node positions, fibers
+//! The discrete network (docs/NETWORK.md §1): reference node positions, fibers
 //! (node pairs) with rest lengths, and named node groups (the grips of uniaxial stretch, the
 //! boundaries of the cell), checked once when built.
 

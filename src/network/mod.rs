@@ -1,5 +1,5 @@
-//! Discrete fiber networks (docs/NETWORK.md; the paper's appendix "Simulation Methods", made
-//! precise in MODEL.md §9): the non-affine counterpart of the model, with the same fiber laws
+//! Discrete fiber networks (docs/NETWORK.md, which makes the paper's appendix "Simulation
+//! Methods" precise): the non-affine counterpart of the model, with the same fiber laws
 //! and the same observables.
 //!
 //! * [`Network`] (`graph`): nodes, fibers, rest lengths, groups, checked when built;

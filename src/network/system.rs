@@ -1,5 +1,5 @@
 //! The network energy `E(x) = sum_f L0_f U(e_f)`, its gradient (the nodal forces) and its exact
-//! sparse Hessian over the free degrees of freedom (docs/NETWORK.md §4, MODEL.md §9), and the
+//! sparse Hessian over the free degrees of freedom (docs/NETWORK.md §4), and the
 //! sparse Cholesky factorization (faer's `Llt`) of that Hessian.
 //!
 //! Per fiber, with `d = x_j - x_i`, `l = |d|`, `n = d/l`, `e = l/L0 - 1`: the force on `x_j` is

@@ -1,4 +1,4 @@
-//! Uniaxial stretch of a discrete network (docs/NETWORK.md §6, MODEL.md §9): the `top` grip
+//! Uniaxial stretch of a discrete network (docs/NETWORK.md §6): the `top` grip
 //! displaced along `y`, the `bottom` grip held in `y` (and its node nearest the centre line in
 //! `x`), the sides free; load stepping with a secant predictor and adaptive sub-steps; per step
 //! the observables of the central region beside the affine model at the same stretch.

@@ -72,3 +72,17 @@ pub fn loglog_slope(xs: &[f64], ys: &[f64]) -> f64 {
     let sxx: f64 = lx.iter().map(|a| (a - mx).powi(2)).sum();
     sxy / sxx
 }
+
+/// A proptest configuration of `cases` cases from a fixed seed, so that the suite (and CI) is
+/// reproducible; set `PROPTEST_RNG_SEED` (a number) to explore other inputs.
+#[allow(dead_code)]
+pub fn proptest_config(cases: u32) -> proptest::test_runner::Config {
+    let mut c = proptest::test_runner::Config {
+        cases,
+        ..proptest::test_runner::Config::default()
+    };
+    if std::env::var_os("PROPTEST_RNG_SEED").is_none() {
+        c.rng_seed = proptest::test_runner::RngSeed::Fixed(20261216);
+    }
+    c
+}

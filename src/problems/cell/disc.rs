@@ -155,5 +155,6 @@ pub(super) fn solve_bounded<L: FiberLaw>(
         fields,
         track,
         scale: 1.0,
+        law_factor: 1.0,
     })
 }

@@ -180,6 +180,8 @@ pub struct CellSolution {
     /// The factor the strains and stresses of the integrated trajectory are multiplied by: `1`,
     /// or below `1` for a load under [`TINY_LOAD`] (solved at that load and scaled, module docs).
     scale: f64,
+    /// The factor the law was rescaled by for that solve (`1` otherwise).
+    law_factor: f64,
 }
 
 /// The serialized form of a [`CellSolution`]: the boundary values under their names, then the
@@ -239,7 +241,26 @@ impl CellSolution {
         radii: &[f64],
     ) -> Result<CellFields, FiberError> {
         let ln_r: Vec<f64> = radii.iter().map(|r| r.ln()).collect();
-        self.fields_on(Flow::new(law, kernel), &ln_r)
+        self.fields_at_ln(law, kernel, &ln_r)
+    }
+
+    /// The fields at `ln(R/Rc)` for each value of `ln_r`, with the law the solution was solved
+    /// with (`law` rescaled by `law_factor` on the tiny-load path).
+    fn fields_at_ln<L: FiberLaw>(
+        &self,
+        law: &L,
+        kernel: Kernel,
+        ln_r: &[f64],
+    ) -> Result<CellFields, FiberError> {
+        if self.law_factor == 1.0 {
+            return self.fields_on(Flow::new(law, kernel), ln_r);
+        }
+        let scaled = law
+            .rescaled(self.law_factor)
+            .ok_or(FiberError::Unsupported {
+                what: "this law cannot be rescaled for a tiny load",
+            })?;
+        self.fields_on(Flow::new(&scaled, kernel), ln_r)
     }
 
     /// The fields at `ln(R/Rc)` for each value of `ln_r`, scaled as the solution is.
@@ -355,15 +376,25 @@ pub fn solve_cell<L: FiberLaw>(
         CellLoad::Traction(t) => t,
     };
     if size < TINY_LOAD {
-        // Linear response: solve at TINY_LOAD, where the nonlinear terms are 1e-100 relative,
-        // and scale; the trajectory itself would run through subnormal strains.
+        // Linear response: solve at TINY_LOAD and scale (the trajectory of the load itself
+        // would run through subnormal strains).
         let f = TINY_LOAD / size;
         let big = match load {
             CellLoad::Contraction(_) => CellLoad::Contraction(TINY_LOAD),
             CellLoad::Traction(_) => CellLoad::Traction(TINY_LOAD),
         };
         let bare = CellOptions { points: 0, ..*opts };
-        let mut sol = solve_cell(law, kernel, big, outer, &bare)?;
+        // With the law rescaled by `f` (`f T(e/f)`: the material's own nonlinearity, e.g. a
+        // lock at `eps*`, moves to `f eps*`), the solution at `f` times the load is `f` times
+        // the solution, up to the geometric nonlinearity (relative `1e-100`). A law that cannot
+        // be rescaled is solved as it is (linear there only if its nonlinearity sets in far
+        // above `TINY_LOAD`).
+        let scaled = law.rescaled(f);
+        let mut sol = match &scaled {
+            Some(l) => solve_cell(l, kernel, big, outer, &bare)?,
+            None => solve_cell(law, kernel, big, outer, &bare)?,
+        };
+        sol.law_factor = if scaled.is_some() { f } else { 1.0 };
         sol.scale = f.recip();
         sol.boundary = sol.boundary.scaled(sol.scale);
         sol.traction = sol.boundary.sigma_rr;
@@ -380,7 +411,7 @@ pub fn solve_cell<L: FiberLaw>(
         }
         sol.amplitude = sol.amplitude.map(|a| a / f);
         if opts.points > 0 {
-            sol.fields = sol.fields_on(Flow::new(law, kernel), &fields::grid(opts))?;
+            sol.fields = sol.fields_at_ln(law, kernel, &fields::grid(opts))?;
         }
         return Ok(sol);
     }

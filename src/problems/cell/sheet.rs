@@ -120,6 +120,7 @@ pub(super) fn solve_infinite<L: FiberLaw>(
             fields,
             track,
             scale: 1.0,
+            law_factor: 1.0,
         });
     }
     Ok(sols
