@@ -478,6 +478,13 @@ fn assemble<L: FiberLaw>(
     let sigma = ln_sigma.exp();
     let obs = Observables::of(&Deformation::from_strain_and_log_stretch(e1, x));
     let ln_e_tangent = ln_sigma + dln_sigma.ln();
+    if !(dx_de.is_finite() && ln_e_tangent.is_finite()) {
+        // The derivatives of the integrals over- or underflow (ln lambda_x beyond about
+        // -1e300: eta near 1e-300 at the lock); the tangent has no representable value.
+        return Err(FiberError::Unsupported {
+            what: "a uniaxial point whose path tangent leaves the double range (eta near 1e-300 at the lock)",
+        });
+    }
     let _ = law;
     Ok(UniaxialPoint {
         stretch: 1.0 + e1,
