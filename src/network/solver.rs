@@ -150,8 +150,9 @@ const CHORD_CONTRACTION: f64 = 0.1;
 /// chord step `p = -F^-1 g`, a descent direction since `F` is positive definite) as long as
 /// each such step shrinks the residual by [`CHORD_CONTRACTION`]; otherwise, and always above
 /// [`CHORD_START`], it factors the Hessian at the current state (the Newton step). The factor
-/// passed in is thus used only when the start is already that close (small load steps). Convergence always ends with a factorization of the true Hessian
-/// at the solution (the stability check), which is handed back in `factor`.
+/// passed in is thus used only when the start is already that close (small load steps).
+/// Convergence always ends with a factorization of the true Hessian at the solution (the
+/// stability check), which is handed back in `factor`.
 ///
 /// # Errors
 /// As [`minimize`].
