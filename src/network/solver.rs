@@ -31,8 +31,8 @@ impl Default for SolverOptions {
     }
 }
 
-/// How one equilibrium solve went.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+/// How one equilibrium solve went (the default: nothing to solve).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct NewtonReport {
     /// Newton iterations taken.
     pub iterations: usize,

@@ -598,14 +598,7 @@ pub fn network_uniaxial<L: FiberLaw>(
                 }
             }
         }
-        let rep = report.unwrap_or(NewtonReport {
-            iterations: 0,
-            residual: 0.0,
-            shifted: 0,
-            regularized: false,
-            factorizations: 0,
-            mechanisms: 0,
-        });
+        let rep = report.unwrap_or_default();
         let ev = s.system.evaluate(&s.net, law, &x, false)?;
         let grip: f64 = s.top.iter().map(|&i| ev.gradient[2 * i + 1]).sum();
         let (mut step, (f, c)) = observe(&s, law, &x, lz_now, opts, ev.energy, grip / s.width)?;
