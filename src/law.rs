@@ -213,13 +213,13 @@ pub fn check_law<L: FiberLaw>(law: &L) -> Result<(), FiberError> {
     Ok(())
 }
 
-/// The coefficients `(k + 1)/(k + 2)`, `k = 0..25`, of the paper law's energy series (computed
-/// once, by the same divisions, so the values are those of the loop that divided per node).
-const PAPER_ENERGY_SERIES: [f64; 25] = {
-    let mut c = [0.0; 25];
+/// The coefficients `1/(2k + 3)`, `k = 0..18`, of the paper law's energy series in
+/// `w = u/(2 - u)` (see [`PaperLaw`]'s `energy`).
+const PAPER_ENERGY_SERIES: [f64; 18] = {
+    let mut c = [0.0; 18];
     let mut k = 0;
-    while k < 25 {
-        c[k] = (k as f64 + 1.0) / (k as f64 + 2.0);
+    while k < 18 {
+        c[k] = 1.0 / (2.0 * k as f64 + 3.0);
         k += 1;
     }
     c
@@ -311,25 +311,33 @@ impl FiberLaw for PaperLaw {
         if self.eps_star.is_infinite() {
             return e * e * 0.5;
         }
-        // U = eps*^2 (u/(1-u) + ln(1-u)), u = e/eps*. The two terms cancel to u^2/2 at small u,
-        // so there U = eps*^2 u^2 sum_k (k+1)/(k+2) u^k (25 terms reach 1e-17 for u < 0.2).
+        // U = eps*^2 (u/(1-u) + ln(1-u)), u = e/eps*. The two terms cancel to u^2/2 at small u
+        // (by a factor 9 still at u = 0.2, 3 at u = 0.5). There, with w = u/(2 - u) (so
+        // 1 - u = (1 - w)/(1 + w), ln(1 - u) = -2 atanh w):
+        // U = 2 eps*^2 w^2 (1/(1 - w) - w sum_k w^(2k)/(2k + 3)), whose bracket is
+        // 1 + 2w/3 + ..., without cancellation; w <= 1/3 for u < 1/2. docs/MODEL.md §1.
         let u = e / self.eps_star;
         let es2 = self.eps_star * self.eps_star;
-        if u.re() < 0.2 {
-            // Terms until u^k < 1e-17 (8 at u = 0.005, 17 at u = 0.1, 25 at u = 0.2): the
-            // network solver evaluates this once per fiber and iteration.
+        if u.re() < 0.5 {
+            // Terms until w^(2 terms + 1) < 1e-17: the network solver evaluates this once per
+            // fiber and iteration, and a short sum in w^2 is a short dependency chain.
             let terms = match u.re() {
-                x if x < 5e-3 => 8,
-                x if x < 0.03 => 12,
-                x if x < 0.1 => 18,
-                _ => 25,
+                x if x < 5e-3 => 3,
+                x if x < 0.03 => 5,
+                x if x < 0.1 => 7,
+                x if x < 0.2 => 9,
+                x if x < 0.35 => 13,
+                _ => 18,
             };
+            let q = e / (-u + 2.0);
+            let w = u / (-u + 2.0);
+            let w2 = w * w;
             let mut acc = D::zero();
             for c in PAPER_ENERGY_SERIES[..terms].iter().rev() {
-                acc = acc * u + *c;
+                acc = acc * w2 + *c;
             }
-            // e^2 rather than eps*^2 u^2: eps*^2 overflows for eps* above 1e154.
-            return acc * e * e;
+            // eps*^2 w^2 = q^2 with q = e/(2 - u): eps*^2 overflows for eps* above 1e154.
+            return q * q * ((-w + 1.0).recip() - w * acc) * 2.0;
         }
         let one_minus = -u + 1.0;
         (u / one_minus + (-u).ln_1p()) * es2

@@ -12,7 +12,7 @@ use crate::law::FiberLaw;
 pub struct SolverOptions {
     /// Converged when the largest free nodal force is below this times the largest fiber
     /// tension (default `1e-10`), or below the forces' rounding level where that is larger
-    /// (`Evaluation::force_noise`, per component; at strains near 1e-6, or along fibers near the lock).
+    /// (`System::force_noise`, per component; at strains near 1e-6, or along fibers near the lock).
     pub tolerance: f64,
     /// Newton iterations allowed per load step (default 100).
     pub max_iterations: usize,
@@ -119,6 +119,35 @@ pub fn relative_residual(sys: &System, gradient: &[f64], max_tension: f64) -> f6
     }
 }
 
+/// Whether every free force is below `tolerance` times the largest tension, or below its own
+/// rounding level where that is larger. The per-component levels ([`System::force_noise`], a
+/// second pass over the fibers) are computed only when the largest free force is within their
+/// bound ([`super::system::Evaluation::force_noise_bound`]), that is near convergence.
+fn resolved<L: FiberLaw>(
+    sys: &System,
+    net: &Network,
+    law: &L,
+    x: &[[f64; 2]],
+    ev: &super::system::Evaluation,
+    tolerance: f64,
+) -> Result<bool, crate::error::FiberError> {
+    let level = tolerance * ev.max_tension;
+    let free = |d: &usize| sys.free_index(*d).is_some();
+    let largest = (0..ev.gradient.len())
+        .filter(free)
+        .fold(0.0f64, |m, d| m.max(ev.gradient[d].abs()));
+    if largest <= level {
+        return Ok(true);
+    }
+    if largest > ev.force_noise_bound {
+        return Ok(false);
+    }
+    let noise = sys.force_noise(net, law, x)?;
+    Ok((0..ev.gradient.len())
+        .filter(free)
+        .all(|d| ev.gradient[d].abs() <= level.max(noise[d])))
+}
+
 /// Minimize the energy over the free degrees of freedom from `x` (prescribed ones held).
 ///
 /// # Errors
@@ -188,10 +217,10 @@ pub fn minimize_reusing<L: FiberLaw>(
         }
         // Every free force below the tolerance, or below its own rounding level where that is
         // larger (tiny strains; components along very stiff fibers).
-        let resolved = (0..ev.gradient.len()).all(|d| {
-            sys.free_index(d).is_none()
-                || ev.gradient[d].abs() <= (opts.tolerance * ev.max_tension).max(ev.force_noise[d])
-        });
+        let resolved = resolved(sys, net, law, x, &ev, opts.tolerance).map_err(|e| NewtonFailure {
+            reason: e.to_string(),
+            residual,
+        })?;
         let fail = |reason: String| NewtonFailure { reason, residual };
         let report = |regularized, factorizations| NewtonReport {
             iterations: it,

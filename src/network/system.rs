@@ -77,6 +77,16 @@ pub struct System {
     diag: Vec<usize>,
     /// `1/L0` of every fiber.
     inv_rest: Vec<f64>,
+    /// The largest number of fibers at one node.
+    max_degree: usize,
+}
+
+/// The factor `16 eps` of the force rounding level ([`System::force_noise`]).
+const FORCE_NOISE: f64 = 16.0 * f64::EPSILON;
+
+/// `max_i max(|x_i|, |y_i|)`.
+fn max_coordinate(x: &[[f64; 2]]) -> f64 {
+    x.iter().fold(0.0_f64, |m, p| m.max(p[0].abs()).max(p[1].abs()))
 }
 
 /// The (row, column) pairs of the upper triangle of a 4 x 4 block, in slot order.
@@ -106,12 +116,11 @@ pub struct Evaluation {
     /// `l/L0 - 1` carries a rounding error of about `eps (1 + e)`, which moves `L0 U` by `L0 T`
     /// times it). Energy differences below it are noise.
     pub energy_noise: f64,
-    /// The rounding level of each nodal force component: `16 eps sum_f (T'_f (|x_i| + |x_j|)/L0
-    /// |n_c| + |T_f|)` over the fibers at the node (a coordinate of size `|x|` is known to
-    /// `eps |x|`, which moves a fiber force by `T'/L0` times it, along the fiber). Forces below
-    /// it cannot be resolved; at small strain, or along very stiff fibers near the lock, it can
-    /// exceed `1e-10 max |T|`.
-    pub force_noise: Vec<f64>,
+    /// An upper bound of every component of [`System::force_noise`] at this state:
+    /// `16 eps d_max (max_f |T'_f/L0_f| 2 max_i |x_i| + max_f |T_f|)`, `d_max` the largest
+    /// node degree. Two maxima in the fiber loop instead of the per-node sums, so the solver
+    /// computes the per-component levels only once the forces are down to this bound.
+    pub force_noise_bound: f64,
     /// Hessian values in the pattern's order (empty if not asked for).
     pub hessian: Vec<f64>,
 }
@@ -197,6 +206,14 @@ impl System {
             slots,
             diag,
             inv_rest: net.rest_lengths().iter().map(|l| l.recip()).collect(),
+            max_degree: {
+                let mut degree = vec![0usize; net.nodes().len()];
+                for &[i, j] in net.fibers() {
+                    degree[i] += 1;
+                    degree[j] += 1;
+                }
+                degree.into_iter().max().unwrap_or(0)
+            },
         })
     }
 
@@ -238,7 +255,7 @@ impl System {
         let mut gradient = vec![0.0; 2 * x.len()];
         let mut max_tension: f64 = 0.0;
         let mut noise = 0.0;
-        let mut force_noise = vec![0.0; 2 * x.len()];
+        let mut max_stiffness: f64 = 0.0;
         let mut h = if hessian {
             vec![0.0; self.nonzeros()]
         } else {
@@ -270,12 +287,8 @@ impl System {
             let n = [d[0] * inv_l, d[1] * inv_l];
             // `T'/L0`, the axial stiffness.
             let a = dt * self.inv_rest[f];
-            let size = x[i][0].abs().max(x[i][1].abs()) + x[j][0].abs().max(x[j][1].abs());
-            let scale = 16.0 * f64::EPSILON;
+            max_stiffness = max_stiffness.max(a.abs());
             for c in 0..2 {
-                let v = scale * (a.abs() * size * n[c].abs() + t_abs);
-                force_noise[2 * i + c] += v;
-                force_noise[2 * j + c] += v;
                 gradient[2 * i + c] -= t * n[c];
                 gradient[2 * j + c] += t * n[c];
             }
@@ -300,9 +313,48 @@ impl System {
             gradient,
             max_tension,
             energy_noise: 8.0 * f64::EPSILON * (energy.abs() + noise),
-            force_noise,
+            force_noise_bound: FORCE_NOISE
+                * self.max_degree as f64
+                * (max_stiffness * 2.0 * max_coordinate(x) + max_tension),
             hessian: h,
         })
+    }
+
+    /// The rounding level of each nodal force component at `x`: `16 eps sum_f (T'_f (|x_i| +
+    /// |x_j|)/L0 |n_c| + |T_f|)` over the fibers at the node (a coordinate of size `|x|` is
+    /// known to `eps |x|`, which moves a fiber force by `T'/L0` times it, along the fiber;
+    /// `|x|` the larger component). Forces below it cannot be resolved; at small strain, or
+    /// along very stiff fibers near the lock, it can exceed `1e-10 max |T|`. Never above
+    /// [`Evaluation::force_noise_bound`].
+    ///
+    /// # Errors
+    /// As [`System::evaluate`].
+    pub fn force_noise<L: FiberLaw>(
+        &self,
+        net: &Network,
+        law: &L,
+        x: &[[f64; 2]],
+    ) -> Result<Vec<f64>, FiberError> {
+        let mut force_noise = vec![0.0; 2 * x.len()];
+        for (f, &[i, j]) in net.fibers().iter().enumerate() {
+            let d = [x[j][0] - x[i][0], x[j][1] - x[i][1]];
+            let l = length(d);
+            if l.is_nan() || l <= 0.0 {
+                return Err(FiberError::NotANumber {
+                    at: "a fiber of zero current length",
+                });
+            }
+            let e = l / net.rest_lengths()[f] - 1.0;
+            let (t, dt, _) = fiber_response(law, e);
+            let a = (dt * self.inv_rest[f]).abs();
+            let size = x[i][0].abs().max(x[i][1].abs()) + x[j][0].abs().max(x[j][1].abs());
+            for c in 0..2 {
+                let v = FORCE_NOISE * (a * size * (d[c] / l).abs() + t.abs());
+                force_noise[2 * i + c] += v;
+                force_noise[2 * j + c] += v;
+            }
+        }
+        Ok(force_noise)
     }
 
     /// Energy alone at `x`, `+inf` where a fiber is at or beyond its lock (for line searches).
