@@ -496,40 +496,76 @@ fn tiny_network_matches_the_mpmath_reference() {
     }
 }
 
+/// Mean and standard error of the mean.
+fn mean_sem(xs: &[f64]) -> (f64, f64) {
+    let m = xs.len() as f64;
+    let mean = xs.iter().sum::<f64>() / m;
+    let var = xs.iter().map(|g| (g - mean).powi(2)).sum::<f64>() / (m - 1.0);
+    (mean, (var / m).sqrt())
+}
+
 #[test]
 fn connectivity_12_follows_the_affine_model_at_low_stretch_and_the_gap_closes_with_z() {
+    // Ensembles of 40 x 40 networks (6 seeds each) at z = 6, 8, 12, 16, 20, stretched to
+    // reduced 0.5 in 3 steps (eta = 0.05, eps* = 0.3). Measured (docs/NETWORK.md §7):
+    // * the non-affinity Gamma falls with z at every step, each drop beyond twice its error;
+    // * |k - k_affine| falls from z = 8 on (8 -> 12 -> 16 beyond twice the error; 16 -> 20
+    //   within the error, so only "no rise" is asserted there);
+    // * z = 6 is the exception: its k crosses the affine curve near reduced 0.5, so there
+    //   |k - k_affine| is small (0.014 against 0.032 at z = 8) although Gamma is 3 times z = 8's;
+    // * z = 12 stays within 2 % of the affine lambda_x at every step (the paper: "z = 12
+    //   follows the theory closely at low k").
     let law = PaperLaw::new(0.05, 0.3).unwrap();
-    let mut gaps = Vec::new();
-    for z in [6.0, 12.0, 20.0] {
-        let mut gap = 0.0;
-        let seeds = 2;
-        for seed in 0..seeds {
-            let net = small_net(20.0, z, 100 + seed);
-            let sweep = network_uniaxial(
-                &net,
-                &law,
-                &NetworkUniaxialOptions::new(Stretch::Reduced(0.5), 3),
-                |_, _| {},
-            )
-            .unwrap();
-            let s = sweep.steps.last().unwrap();
-            gap += (s.k - s.affine.k).abs() / seeds as f64;
-            if z == 12.0 {
-                for st in &sweep.steps {
-                    println!(
-                        "z 12 seed {seed}: lx {:.5} affine {:.5}",
-                        st.lambda_x, st.affine.lambda_x
-                    );
-                    assert!((st.lambda_x / st.affine.lambda_x - 1.0).abs() < 0.02);
+    let seeds = 6u64;
+    let mut k_gaps = Vec::new();
+    let mut gammas = Vec::new();
+    for z in [6.0, 8.0, 12.0, 16.0, 20.0] {
+        let (gaps, gamma): (Vec<f64>, Vec<f64>) = (0..seeds)
+            .map(|seed| {
+                let net = small_net(40.0, z, 100 + seed);
+                let sweep = network_uniaxial(
+                    &net,
+                    &law,
+                    &NetworkUniaxialOptions::new(Stretch::Reduced(0.5), 3),
+                    |_, _| {},
+                )
+                .unwrap();
+                if z == 12.0 {
+                    for st in &sweep.steps {
+                        let off = st.lambda_x / st.affine.lambda_x - 1.0;
+                        assert!(off.abs() < 0.02, "z 12 seed {seed}: lambda_x off by {off:e}");
+                    }
                 }
-            }
-        }
-        println!("z {z}: <|k - k_affine|> = {gap:.4}");
-        gaps.push(gap);
+                let s = sweep.steps.last().unwrap();
+                ((s.k - s.affine.k).abs(), s.gamma)
+            })
+            .unzip();
+        let (k, g) = (mean_sem(&gaps), mean_sem(&gamma));
+        println!(
+            "z {z}: <|k - k_affine|> = {:.4} +- {:.4}, <Gamma> = {:.4} +- {:.4}",
+            k.0, k.1, g.0, g.1
+        );
+        k_gaps.push((z, k));
+        gammas.push((z, g));
     }
-    // On 20 x 20 networks with two seeds the grips' boundary layer sets a floor near 0.018 that
-    // z = 12 and 20 both reach; the gap from z = 6 is clear.
-    assert!(gaps[0] > 1.3 * gaps[1] && gaps[0] > 1.3 * gaps[2]);
+    let drop = |a: (f64, (f64, f64)), b: (f64, (f64, f64))| {
+        let ((m0, s0), (m1, s1)) = (a.1, b.1);
+        (m0 - m1, (s0 * s0 + s1 * s1).sqrt())
+    };
+    for w in gammas.windows(2) {
+        let (d, e) = drop(w[0], w[1]);
+        assert!(d > 2.0 * e, "Gamma does not fall from z = {} to {}: {d:.4} +- {e:.4}", w[0].0, w[1].0);
+    }
+    for (i, w) in k_gaps[1..].windows(2).enumerate() {
+        let (d, e) = drop(w[0], w[1]);
+        let needed = if i < 2 { 2.0 * e } else { -2.0 * e };
+        assert!(
+            d > needed,
+            "|k - k_affine| does not close from z = {} to {}: {d:.4} +- {e:.4}",
+            w[0].0,
+            w[1].0
+        );
+    }
 }
 
 /// The Hessian at a random admissible state as a dense matrix (free dofs), for checks against
