@@ -1,4 +1,4 @@
-"""fibernet: the affine statistical model of planar fiber networks, for NumPy users.
+"""fibernet: the affine statistical model of fiber networks (2D and 3D), for NumPy users.
 
 The model of Haimov, Koren, Lesman, Selinger and Shokef: every fiber direction ``n`` maps
 affinely under the deformation ``F``, so a fiber is strained by ``e = |F n| - 1`` and carries the
@@ -17,6 +17,10 @@ Start with a law and a model::
     fibernet.limits(eta=[0.01, 0.1, 1.0]).n   # vectorised over laws
     net = fibernet.generate(width=30, height=30, z=12, seed=1)   # a discrete network
     model.network_uniaxial(net, max_reduced=0.5, steps=5)["lambda_x"]
+    model.uniaxial(reduced=0.5, dim=3)    # fiber directions on the sphere
+    model.stress_state([[1.1, 0.2], [0.0, 0.95]]).cauchy   # any F, 2 x 2 or 3 x 3
+    collagen = fibernet.Model(fibernet.SaenopyLaw(1645, 0.0008, 0.0075, 0.033))
+    collagen.shear([0.01, 0.05, 0.1], dim=3).dw_dgamma    # rheometer curves
 
 Results carry the command line's JSON keys as attributes and as mapping keys
 (``p.nu == p["nu"]``, ``p.to_dict()``). Bad input raises ``fibernet.FiberError``, a
@@ -38,7 +42,10 @@ from ._core import (
     NearLock,
     Network,
     PaperLaw,
+    RheometerPoint,
+    SaenopyLaw,
     SmallStretchSeries,
+    StressState,
     UniaxialPoint,
     __version__,
     far_field,
@@ -64,7 +71,10 @@ __all__ = [
     "NearLock",
     "Network",
     "PaperLaw",
+    "RheometerPoint",
+    "SaenopyLaw",
     "SmallStretchSeries",
+    "StressState",
     "UniaxialPoint",
     "__version__",
     "far_field",

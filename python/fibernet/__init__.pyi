@@ -13,7 +13,10 @@ from ._core import Model as Model
 from ._core import NearLock as NearLock
 from ._core import Network as Network
 from ._core import PaperLaw as PaperLaw
+from ._core import RheometerPoint as RheometerPoint
+from ._core import SaenopyLaw as SaenopyLaw
 from ._core import SmallStretchSeries as SmallStretchSeries
+from ._core import StressState as StressState
 from ._core import UniaxialPoint as UniaxialPoint
 from ._core import __version__ as __version__
 from ._core import far_field as far_field

@@ -66,6 +66,66 @@ class LinearLaw:
     @overload
     def energy(self, e: ArrayLike) -> F64: ...
 
+class SaenopyLaw:
+    """saenopy's semi-affine fiber law: stiffness k exp(e/d0) buckled, k, then k exp((e - lambda_s)/ds)."""
+
+    def __init__(
+        self,
+        k: float,
+        d0: float | None = None,
+        lambda_s: float | None = None,
+        ds: float | None = None,
+    ) -> None: ...
+    @property
+    def k(self) -> float: ...
+    @property
+    def d0(self) -> float | None: ...
+    @property
+    def lambda_s(self) -> float | None: ...
+    @property
+    def ds(self) -> float | None: ...
+    @property
+    def eta(self) -> float: ...
+    @property
+    def eps_star(self) -> float: ...
+    @overload
+    def tension(self, e: float) -> float: ...
+    @overload
+    def tension(self, e: ArrayLike) -> F64: ...
+    @overload
+    def energy(self, e: float) -> float: ...
+    @overload
+    def energy(self, e: ArrayLike) -> F64: ...
+
+AnyLaw = PaperLaw | LinearLaw | SaenopyLaw
+Dim = Literal[2, 3]
+
+class StressState(_Record[Any]):
+    """W, Piola and Cauchy stresses of a deformation gradient (keys of `fibernet stress --json`)."""
+
+    dim: int
+    deformation: F64
+    j: Any
+    energy: Any
+    piola: F64
+    cauchy: F64
+    principal_stretches: F64
+    principal_cauchy: F64
+    fb: Any
+    def __init__(self, *values: Any) -> None: ...
+
+class RheometerPoint(_Record[Any]):
+    """Simple shear or extension at gamma (keys of `fibernet shear --gamma G --json`)."""
+
+    gamma: Any
+    energy: Any
+    dw_dgamma: Any
+    cauchy: F64
+    piola: F64
+    principal_stretches: F64
+    fb: Any
+    def __init__(self, *values: Any) -> None: ...
+
 class UniaxialPoint(_Record[T]):
     stretch: T
     reduced: T | None
@@ -213,9 +273,9 @@ class Cell:
 class Model:
     """A fiber law and a stress kernel: the whole model of one network."""
 
-    def __init__(self, law: PaperLaw | LinearLaw, kernel: Kernel = "virial") -> None: ...
+    def __init__(self, law: AnyLaw, kernel: Kernel = "virial") -> None: ...
     @property
-    def law(self) -> PaperLaw | LinearLaw: ...
+    def law(self) -> AnyLaw: ...
     @property
     def kernel(self) -> Kernel: ...
     @overload
@@ -224,7 +284,11 @@ class Model:
     def stress(self, l1: ArrayLike, l2: ArrayLike) -> tuple[F64, F64]: ...
     @overload
     def uniaxial(
-        self, stretch: float | None = None, reduced: float | None = None, strain: float | None = None
+        self,
+        stretch: float | None = None,
+        reduced: float | None = None,
+        strain: float | None = None,
+        dim: Dim = 2,
     ) -> UniaxialPoint[float]: ...
     @overload
     def uniaxial(
@@ -232,8 +296,14 @@ class Model:
         stretch: ArrayLike | None = None,
         reduced: ArrayLike | None = None,
         strain: ArrayLike | None = None,
+        dim: Dim = 2,
     ) -> UniaxialPoint[F64]: ...
-    def sweep(self, n: int = 100, max_strain: float | None = None) -> UniaxialPoint[F64]: ...
+    def sweep(
+        self, n: int = 100, max_strain: float | None = None, dim: Dim = 2
+    ) -> UniaxialPoint[F64]: ...
+    def stress_state(self, f: ArrayLike) -> StressState: ...
+    def shear(self, gamma: ArrayLike, dim: Dim = 2) -> RheometerPoint: ...
+    def extension(self, gamma: ArrayLike, dim: Dim = 2) -> RheometerPoint: ...
     def network_uniaxial(
         self,
         network: Network,

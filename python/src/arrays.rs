@@ -111,3 +111,27 @@ pub fn opt(py: Python<'_>, x: Option<f64>) -> Py<PyAny> {
         None => py.None(),
     }
 }
+
+/// A stack of square matrices from `obj`: `(leading shape, n, matrices row-major)`, `n` 2 or 3
+/// (the shape `(..., n, n)`; an `(n, n)` array has an empty leading shape).
+pub type Matrices = (Vec<usize>, usize, Vec<Vec<Vec<f64>>>);
+
+/// Read `obj` (a nested sequence or an array of shape `(..., n, n)`, `n` 2 or 3) as [`Matrices`].
+pub fn matrices(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Matrices> {
+    let a = read(name, obj)?;
+    let v = a.as_array();
+    let shape = v.shape().to_vec();
+    let nd = shape.len();
+    let n = if nd >= 2 { shape[nd - 1] } else { 0 };
+    if nd < 2 || shape[nd - 2] != n || !(n == 2 || n == 3) {
+        return Err(argument(format!(
+            "{name} must be a 2 x 2 or 3 x 3 matrix, or a stack of them of shape (..., n, n), got shape {shape:?}"
+        )));
+    }
+    let flat: Vec<f64> = v.iter().copied().collect();
+    let mats = flat
+        .chunks(n * n)
+        .map(|m| m.chunks(n).map(<[f64]>::to_vec).collect())
+        .collect();
+    Ok((shape[..nd - 2].to_vec(), n, mats))
+}

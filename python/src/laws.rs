@@ -1,8 +1,9 @@
-//! The fiber laws: `PaperLaw(eta, eps_star)` and `LinearLaw()`.
+//! The fiber laws: `PaperLaw(eta, eps_star)`, `LinearLaw()` and
+//! `SaenopyLaw(k, d0, lambda_s, ds)`.
 
 use crate::arrays::{broadcast, out};
 use crate::errors::{IntoPy, detached};
-use fibernet::{FiberError, FiberLaw, Law, LinearLaw, PaperLaw};
+use fibernet::{AnyLaw, FiberError, FiberLaw, Law, LinearLaw, PaperLaw, SaenopyLaw};
 use pyo3::prelude::*;
 use pyo3::types::{PyTuple, PyType};
 
@@ -188,27 +189,165 @@ impl PyLinearLaw {
     }
 }
 
+/// saenopy's semi-affine fiber material (`saenopy.materials.SemiAffineFiberMaterial`): the
+/// stiffness is `k exp(e/d0)` for `e < 0` (buckling), `k` for `0 <= e < lambda_s` and
+/// `k exp((e - lambda_s)/ds)` beyond (strain stiffening); the tension is the integral of the
+/// stiffness from `e = 0`, the energy the integral of the tension:
+///
+/// ```text
+/// T = k d0 (exp(e/d0) - 1)                               e < 0
+/// T = k e                                                0 <= e < lambda_s
+/// T = k lambda_s + k ds (exp((e - lambda_s)/ds) - 1)     e >= lambda_s
+/// ```
+///
+/// `d0=None`: linear compression; `lambda_s=None, ds=None` (both or neither): no stiffening.
+/// No lock; the small-strain stiffness is `k` on both sides (`eta = 1`). Stresses are in units
+/// of the fiber density (`k` carries the stiffness). saenopy's collagen parameters are
+/// `SaenopyLaw(1645, 0.0008, 0.0075, 0.033)`. Raises `fibernet.FiberError` for a value out of
+/// its range (the command line's message).
+#[pyclass(name = "SaenopyLaw", module = "fibernet", frozen, eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PySaenopyLaw {
+    /// The law.
+    pub inner: SaenopyLaw,
+}
+
+#[pymethods]
+impl PySaenopyLaw {
+    #[new]
+    #[pyo3(signature = (k, d0 = None, lambda_s = None, ds = None))]
+    fn new(k: f64, d0: Option<f64>, lambda_s: Option<f64>, ds: Option<f64>) -> PyResult<Self> {
+        Ok(Self {
+            inner: SaenopyLaw::new(k, d0, lambda_s, ds).py()?,
+        })
+    }
+
+    /// Linear stiffness `k`.
+    #[getter]
+    fn k(&self) -> f64 {
+        self.inner.k()
+    }
+
+    /// Buckling decay strain `d0` (`None`: linear compression).
+    #[getter]
+    fn d0(&self) -> Option<f64> {
+        self.inner.d0()
+    }
+
+    /// Onset strain of the stiffening `lambda_s` (`None`: no stiffening).
+    #[getter]
+    fn lambda_s(&self) -> Option<f64> {
+        self.inner.lambda_s()
+    }
+
+    /// Strain scale of the stiffening `ds` (`None`: no stiffening).
+    #[getter]
+    fn ds(&self) -> Option<f64> {
+        self.inner.ds()
+    }
+
+    /// Buckling stiffness ratio `c(0-)/c(0+)` (1).
+    #[getter]
+    fn eta(&self) -> f64 {
+        AnyLaw::Saenopy(self.inner).eta()
+    }
+
+    /// Limiting strain (`inf`: no lock).
+    #[getter]
+    fn eps_star(&self) -> f64 {
+        AnyLaw::Saenopy(self.inner).eps_star()
+    }
+
+    /// Fiber tension `T(e)` at strain(s) `e` (a number or an array).
+    fn tension(&self, py: Python<'_>, e: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        let law = self.inner;
+        map_law(py, e, move |e| tensions(&law, e))
+    }
+
+    /// Stored energy `U(e) = int_0^e T` at strain(s) `e`.
+    fn energy(&self, py: Python<'_>, e: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        let law = self.inner;
+        map_law(py, e, move |e| energies(&law, e))
+    }
+
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyType>, Bound<'py, PyTuple>)> {
+        let l = slf.get().inner;
+        let py = slf.py();
+        let opt = |x: Option<f64>| -> Py<PyAny> { crate::arrays::opt(py, x) };
+        Ok((
+            slf.get_type(),
+            PyTuple::new(
+                py,
+                [
+                    crate::arrays::float(py, l.k()),
+                    opt(l.d0()),
+                    opt(l.lambda_s()),
+                    opt(l.ds()),
+                ],
+            )?,
+        ))
+    }
+
+    fn __repr__(&self) -> String {
+        saenopy_repr(&self.inner)
+    }
+}
+
+/// `SaenopyLaw(k=.., d0=.., lambda_s=.., ds=..)` as Python prints it.
+pub fn saenopy_repr(l: &SaenopyLaw) -> String {
+    let opt = |x: Option<f64>| x.map_or("None".to_string(), py_float);
+    format!(
+        "SaenopyLaw(k={}, d0={}, lambda_s={}, ds={})",
+        py_float(l.k()),
+        opt(l.d0()),
+        opt(l.lambda_s()),
+        opt(l.ds())
+    )
+}
+
 /// The library law of a Python law object.
 ///
 /// # Errors
-/// `TypeError` for anything but `PaperLaw` or `LinearLaw`.
-pub fn extract_law(law: &Bound<'_, PyAny>) -> PyResult<Law> {
+/// `TypeError` for anything but `PaperLaw`, `LinearLaw` or `SaenopyLaw`.
+pub fn extract_law(law: &Bound<'_, PyAny>) -> PyResult<AnyLaw> {
     if let Ok(l) = law.cast::<PyPaperLaw>() {
-        return Ok(Law::Paper(l.get().inner));
+        return Ok(AnyLaw::Paper(l.get().inner));
     }
     if law.cast::<PyLinearLaw>().is_ok() {
-        return Ok(Law::Linear(LinearLaw));
+        return Ok(AnyLaw::Linear(LinearLaw));
+    }
+    if let Ok(l) = law.cast::<PySaenopyLaw>() {
+        return Ok(AnyLaw::Saenopy(l.get().inner));
     }
     Err(pyo3::exceptions::PyTypeError::new_err(format!(
-        "law must be a fibernet.PaperLaw or fibernet.LinearLaw, got {}",
+        "law must be a fibernet.PaperLaw, fibernet.LinearLaw or fibernet.SaenopyLaw, got {}",
         law.get_type().name()?
     )))
 }
 
 /// The Python object of a library law.
-pub fn law_object(py: Python<'_>, law: Law) -> PyResult<Py<PyAny>> {
+pub fn law_object(py: Python<'_>, law: AnyLaw) -> PyResult<Py<PyAny>> {
     Ok(match law {
-        Law::Paper(l) => Py::new(py, PyPaperLaw { inner: l })?.into_any(),
-        Law::Linear(_) => Py::new(py, PyLinearLaw)?.into_any(),
+        AnyLaw::Paper(l) => Py::new(py, PyPaperLaw { inner: l })?.into_any(),
+        AnyLaw::Linear(_) => Py::new(py, PyLinearLaw)?.into_any(),
+        AnyLaw::Saenopy(l) => Py::new(py, PySaenopyLaw { inner: l })?.into_any(),
     })
+}
+
+/// The paper-family law of `law` (`LinearLaw` as `PaperLaw.material_linear()`), for the
+/// problems written for the paper's law only (derivations, discrete networks); saenopy's law is
+/// refused with the command line's message.
+///
+/// # Errors
+/// `fibernet.FiberError` (a `ValueError`) for `SaenopyLaw`.
+pub fn paper_family(law: AnyLaw) -> PyResult<Law> {
+    match law {
+        AnyLaw::Paper(l) => Ok(Law::Paper(l)),
+        AnyLaw::Linear(l) => Ok(Law::Linear(l)),
+        AnyLaw::Saenopy(_) => Err(crate::errors::argument(
+            "--law saenopy is not available for this command (it takes --law paper or linear)",
+        )),
+    }
 }

@@ -2,7 +2,7 @@
 //! derivations and figures) as the extension module `fibernet._core`, re-exported by the
 //! package `fibernet` (`python/fibernet/__init__.py`).
 //!
-//! * [`laws`]: `PaperLaw`, `LinearLaw`;
+//! * [`laws`]: `PaperLaw`, `LinearLaw`, `SaenopyLaw`;
 //! * [`model`]: `Model`, `Cell`;
 //! * [`records`]: the result classes (attributes and keys as the command line's JSON);
 //! * [`arrays`]: NumPy inputs broadcast together, loops in Rust, `float64` outputs;
@@ -153,6 +153,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("FiberError", m.py().get_type::<FiberErrorPy>())?;
     m.add_class::<laws::PyPaperLaw>()?;
     m.add_class::<laws::PyLinearLaw>()?;
+    m.add_class::<laws::PySaenopyLaw>()?;
+    m.add_class::<records::StressState>()?;
+    m.add_class::<records::RheometerPoint>()?;
     m.add_class::<model::PyModel>()?;
     m.add_class::<model::PyCell>()?;
     m.add_class::<records::UniaxialPoint>()?;

@@ -1,13 +1,16 @@
 //! `Model(law, kernel)`, the façade, and `Cell`, a solved cell problem that knows its model.
 
-use crate::arrays::{broadcast, float, opt, out};
+use crate::arrays::{broadcast, float, matrices, opt, out};
 use crate::errors::{IntoPy, argument, detached};
-use crate::laws::{extract_law, law_object, py_float};
+use crate::laws::{extract_law, law_object, paper_family, py_float, saenopy_repr};
 use crate::records::{
-    CellCurve, CellFields, CellPoint, CurvePoint, FarFieldCurve, Limits, NearLock,
-    SmallStretchSeries, UniaxialPoint,
+    CellCurve, CellFields, CellPoint, CurvePoint, FarFieldCurve, Limits, NearLock, RheometerPoint,
+    SmallStretchSeries, StressState, UniaxialPoint,
 };
-use fibernet::{CellLoad, CellOptions, Kernel, Law, Model, Outer, PaperLaw, Stretch, SweepOptions};
+use fibernet::{
+    AnyLaw, CellLoad, CellOptions, Dim, Kernel, Law, Model, Outer, PaperLaw, Rheometer, Stretch,
+    SweepOptions,
+};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
@@ -30,6 +33,17 @@ pub fn kernel_name(kernel: Kernel) -> &'static str {
     }
 }
 
+/// The dimension `dim` (2: fiber directions on the circle; 3: on the sphere).
+pub fn parse_dim(dim: u32) -> PyResult<Dim> {
+    match dim {
+        2 => Ok(Dim::Two),
+        3 => Ok(Dim::Three),
+        other => Err(argument(format!(
+            "invalid value '{other}' for 'dim' [possible values: 2, 3]"
+        ))),
+    }
+}
+
 /// A fiber law and a stress kernel: the whole affine model of one network.
 ///
 /// Under `F` a fiber of direction `n` is strained by `e = |F n| - 1` and carries `T(e)`; the
@@ -41,7 +55,7 @@ pub fn kernel_name(kernel: Kernel) -> &'static str {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PyModel {
     /// The model.
-    pub inner: Model<Law>,
+    pub inner: Model<AnyLaw>,
 }
 
 /// The cell's load and options, kept to rebuild it when unpickled.
@@ -103,15 +117,20 @@ impl PyModel {
     /// `Sigma_xx(lz, lx) = 0` at the axial stretch `lz`, given as exactly one of
     /// `stretch=lz` in `(1, 1 + eps*)`, `reduced=X = (lz - 1)/eps*` in `(0, 1)` (needs a lock) or
     /// `strain=lz - 1 > 0`. A number gives a `UniaxialPoint` of floats, an array a
-    /// `UniaxialPoint` of arrays of its shape (each point solved on its own).
-    #[pyo3(signature = (stretch = None, reduced = None, strain = None))]
+    /// `UniaxialPoint` of arrays of its shape (each point solved on its own). `dim=3`: fiber
+    /// directions on the sphere, both lateral stretches free and equal (`lx = ly` from
+    /// `sigma_xx = 0`), `s` then `S3 = <P2(cos theta)>` and `rho/rho0 = 1/(lz lx^2)`, as
+    /// `fibernet uniaxial --dim 3`.
+    #[pyo3(signature = (stretch = None, reduced = None, strain = None, dim = 2))]
     fn uniaxial(
         &self,
         py: Python<'_>,
         stretch: Option<&Bound<'_, PyAny>>,
         reduced: Option<&Bound<'_, PyAny>>,
         strain: Option<&Bound<'_, PyAny>>,
+        dim: u32,
     ) -> PyResult<UniaxialPoint> {
+        let dim = parse_dim(dim)?;
         let (name, obj, make): (&str, _, fn(f64) -> Stretch) = match (stretch, reduced, strain) {
             (Some(o), None, None) => ("stretch", o, Stretch::Axial),
             (None, Some(o), None) => ("reduced", o, Stretch::Reduced),
@@ -127,13 +146,56 @@ impl PyModel {
         let col = &b.columns[0];
         let pts = detached(py, || {
             col.iter()
-                .map(|&x| m.uniaxial(make(x)))
+                .map(|&x| m.uniaxial_in(dim, make(x)))
                 .collect::<Result<Vec<_>, _>>()
         })?;
         match &b.shape {
             None => Ok(UniaxialPoint::of(py, &pts[0])),
             Some(s) => UniaxialPoint::of_many(py, s, &pts),
         }
+    }
+
+    /// The stress of the deformation gradient `F` (a 2 x 2 or 3 x 3 matrix, nested sequence or
+    /// array; or a stack of shape `(..., n, n)`, each solved on its own), as `fibernet stress
+    /// --deformation .. --json`: the dimension is the matrix size. The energy density
+    /// `W = <U(|F n| - 1)>` over directions on the circle or sphere depends on `F` through the
+    /// principal stretches only (eigenvalues of `F^T F`); `P = dW/dF`, `sigma = (1/J) P F^T`.
+    /// Returns a `StressState`.
+    fn stress_state(&self, py: Python<'_>, f: &Bound<'_, PyAny>) -> PyResult<StressState> {
+        let (batch, n, fs) = matrices("F", f)?;
+        let m = self.inner;
+        let st = detached(py, || {
+            fs.iter()
+                .map(|f| m.stress_state(f))
+                .collect::<Result<Vec<_>, _>>()
+        })?;
+        StressState::of_many(py, &batch, n, &st)
+    }
+
+    /// Simple shear `F = I + gamma e_x e_y` at `gamma` (a number or an array) in `dim`
+    /// dimensions, as `fibernet shear --gamma G --json`: `W`, `dW/dgamma = P_xy`, the Cauchy
+    /// and Piola stresses, the principal stretches, `fb`. Returns a `RheometerPoint`.
+    #[pyo3(signature = (gamma, dim = 2))]
+    fn shear(
+        &self,
+        py: Python<'_>,
+        gamma: &Bound<'_, PyAny>,
+        dim: u32,
+    ) -> PyResult<RheometerPoint> {
+        self.rheometer(py, Rheometer::Shear, gamma, dim)
+    }
+
+    /// Extension `F = diag(gamma, 1, 1)` (2D: `diag(gamma, 1)`) at `gamma > 0` (a number or an
+    /// array), as `fibernet extension --gamma G --json`; `dW/dgamma = P_xx`. Returns a
+    /// `RheometerPoint`.
+    #[pyo3(signature = (gamma, dim = 2))]
+    fn extension(
+        &self,
+        py: Python<'_>,
+        gamma: &Bound<'_, PyAny>,
+        dim: u32,
+    ) -> PyResult<RheometerPoint> {
+        self.rheometer(py, Rheometer::Extension, gamma, dim)
     }
 
     /// Uniaxial stretch of the discrete `network` (groups `bottom`/`top`), non-affine, as
@@ -177,15 +239,25 @@ impl PyModel {
                 ));
             }
         };
-        crate::network::network_uniaxial(py, self.inner, network, max, steps, bins, positions)
+        let model = Model::new(paper_family(*self.inner.law())?)
+            .py()?
+            .with_kernel(self.inner.kernel());
+        crate::network::network_uniaxial(py, model, network, max, steps, bins, positions)
     }
 
     /// A uniaxial sweep of `n` points from small stretch to the lock, as `fibernet uniaxial
     /// --sweep n`: `lz - 1 = scale X_i`, `X_i = sin^2(pi (i - 1/2)/(2 n))` (denser near both
     /// ends), `scale = max_strain` or `eps*`. Each point continues from the previous one. Returns a
-    /// `UniaxialPoint` of 1-d arrays of length `n`.
-    #[pyo3(signature = (n = 100, max_strain = None))]
-    fn sweep(&self, py: Python<'_>, n: usize, max_strain: Option<f64>) -> PyResult<UniaxialPoint> {
+    /// `UniaxialPoint` of 1-d arrays of length `n`. `dim=3` as in `uniaxial`.
+    #[pyo3(signature = (n = 100, max_strain = None, dim = 2))]
+    fn sweep(
+        &self,
+        py: Python<'_>,
+        n: usize,
+        max_strain: Option<f64>,
+        dim: u32,
+    ) -> PyResult<UniaxialPoint> {
+        let dim = parse_dim(dim)?;
         if max_strain.is_none() && self.inner.law().eps_star().is_infinite() {
             // The command line's own check (its message), before the library's.
             return Err(argument(
@@ -197,7 +269,7 @@ impl PyModel {
             points: n,
             max_strain: max_strain.or(Some(m.law().eps_star())),
         };
-        let pts = detached(py, || m.sweep(&opts))?;
+        let pts = detached(py, || m.sweep_in(dim, &opts))?;
         UniaxialPoint::of_many(py, &[pts.len()], &pts)
     }
 
@@ -333,8 +405,8 @@ impl PyModel {
                 names.join(", ")
             )));
         }
-        let law = match self.inner.law() {
-            Law::Paper(l) => *l,
+        let law = match paper_family(*self.inner.law())? {
+            Law::Paper(l) => l,
             Law::Linear(_) => PaperLaw::material_linear(),
         };
         let kernel = self.inner.kernel();
@@ -360,14 +432,37 @@ impl PyModel {
 
     fn __repr__(&self) -> String {
         let law = match self.inner.law() {
-            Law::Paper(l) => format!(
+            AnyLaw::Paper(l) => format!(
                 "PaperLaw(eta={}, eps_star={})",
                 py_float(l.eta()),
                 py_float(l.eps_star())
             ),
-            Law::Linear(_) => "LinearLaw()".into(),
+            AnyLaw::Linear(_) => "LinearLaw()".into(),
+            AnyLaw::Saenopy(l) => saenopy_repr(l),
         };
         format!("Model({law}, kernel='{}')", self.kernel())
+    }
+}
+
+impl PyModel {
+    /// `shear` and `extension`.
+    fn rheometer(
+        &self,
+        py: Python<'_>,
+        kind: Rheometer,
+        gamma: &Bound<'_, PyAny>,
+        dim: u32,
+    ) -> PyResult<RheometerPoint> {
+        let dim = parse_dim(dim)?;
+        let b = broadcast(&[("gamma", gamma)])?;
+        let m = self.inner;
+        let col = &b.columns[0];
+        let pts = detached(py, || {
+            col.iter()
+                .map(|&g| m.rheometer(dim, kind, g))
+                .collect::<Result<Vec<_>, _>>()
+        })?;
+        RheometerPoint::of_many(py, b.shape.as_deref().unwrap_or(&[]), dim.n(), &pts)
     }
 }
 
@@ -448,7 +543,7 @@ pub fn _rebuild_cell(
 /// solves it again).
 #[pyclass(name = "Cell", module = "fibernet", frozen)]
 pub struct PyCell {
-    cell: fibernet::Cell<Law>,
+    cell: fibernet::Cell<AnyLaw>,
     model: Py<PyModel>,
     args: CellArgs,
     fields: Py<CellFields>,

@@ -478,3 +478,145 @@ record_class! {
         legend_entries,
     }
 }
+
+record_class! {
+    /// The stress of a deformation gradient `F` (from `Model.stress_state`), as `fibernet stress
+    /// --json`: for one `n x n` matrix every value is a float or an array of the matrix's
+    /// shape; for a stack of shape `(..., n, n)` each gains the stack's leading axes.
+    ///
+    /// `W(F) = <U(|F n| - 1)>` over directions on the circle (`n = 2`) or the sphere (`n = 3`),
+    /// the first Piola stress `P = dW/dF` and the Cauchy stress `(1/J) P F^T`, in units of
+    /// `rho0 c0` (`W` per reference area or volume).
+    StressState {
+        /// 2 or 3 (an int).
+        dim,
+        /// The deformation gradient `F`, shape `(..., n, n)`.
+        deformation,
+        /// `J = det F`.
+        j,
+        /// Energy density `W`.
+        energy,
+        /// First Piola stress `P`, shape `(..., n, n)`, row-major as `F`.
+        piola,
+        /// Cauchy stress `sigma`, shape `(..., n, n)`.
+        cauchy,
+        /// Principal stretches, largest first, shape `(..., n)`.
+        principal_stretches,
+        /// Principal Cauchy stresses in the order of `principal_stretches`, shape `(..., n)`.
+        principal_cauchy,
+        /// Buckled fraction of the fiber directions.
+        fb,
+    }
+}
+
+impl StressState {
+    /// The record of the states of a stack of shape `batch` (empty: one matrix).
+    pub fn of_many(
+        py: Python<'_>,
+        batch: &[usize],
+        n: usize,
+        xs: &[fibernet::StressState],
+    ) -> PyResult<Self> {
+        let with = |extra: &[usize]| -> Vec<usize> { batch.iter().chain(extra).copied().collect() };
+        let mat = |get: &dyn Fn(&fibernet::StressState) -> &Vec<Vec<f64>>| {
+            array(
+                py,
+                &with(&[n, n]),
+                xs.iter()
+                    .flat_map(|x| get(x).iter().flatten().copied())
+                    .collect(),
+            )
+        };
+        let vecs = |get: &dyn Fn(&fibernet::StressState) -> &Vec<f64>| {
+            array(
+                py,
+                &with(&[n]),
+                xs.iter().flat_map(|x| get(x).iter().copied()).collect(),
+            )
+        };
+        let nums = |get: &dyn Fn(&fibernet::StressState) -> f64| -> PyResult<Py<PyAny>> {
+            if batch.is_empty() {
+                Ok(opt(py, Some(get(&xs[0]))))
+            } else {
+                array(py, batch, xs.iter().map(get).collect())
+            }
+        };
+        Ok(Self {
+            dim: n.into_pyobject(py)?.into_any().unbind(),
+            deformation: mat(&|x| &x.deformation)?,
+            j: nums(&|x| x.j)?,
+            energy: nums(&|x| x.energy)?,
+            piola: mat(&|x| &x.piola)?,
+            cauchy: mat(&|x| &x.cauchy)?,
+            principal_stretches: vecs(&|x| &x.principal_stretches)?,
+            principal_cauchy: vecs(&|x| &x.principal_cauchy)?,
+            fb: nums(&|x| x.fb)?,
+        })
+    }
+}
+
+record_class! {
+    /// A rheometer deformation (from `Model.shear` or `Model.extension`), as `fibernet shear
+    /// --gamma G --json`: simple shear `F = I + gamma e_x e_y` or extension `F = diag(gamma, 1,
+    /// 1)` (2D: `diag(gamma, 1)`). For a number `gamma` the scalars are floats and the matrices
+    /// `(n, n)` arrays; for an array of `gamma` each value gains its axes.
+    RheometerPoint {
+        /// The deformation parameter `gamma`.
+        gamma,
+        /// Energy density `W(gamma)`.
+        energy,
+        /// `dW/dgamma = P : dF/dgamma` (`P_xy` in shear, `P_xx` in extension).
+        dw_dgamma,
+        /// Cauchy stress, shape `(..., n, n)`.
+        cauchy,
+        /// First Piola stress, shape `(..., n, n)`.
+        piola,
+        /// Principal stretches, largest first, shape `(..., n)`.
+        principal_stretches,
+        /// Buckled fraction.
+        fb,
+    }
+}
+
+impl RheometerPoint {
+    /// The record of the points of an array of shape `batch` (empty: one number).
+    pub fn of_many(
+        py: Python<'_>,
+        batch: &[usize],
+        n: usize,
+        xs: &[fibernet::RheometerPoint],
+    ) -> PyResult<Self> {
+        let with = |extra: &[usize]| -> Vec<usize> { batch.iter().chain(extra).copied().collect() };
+        let mat = |get: &dyn Fn(&fibernet::RheometerPoint) -> &Vec<Vec<f64>>| {
+            array(
+                py,
+                &with(&[n, n]),
+                xs.iter()
+                    .flat_map(|x| get(x).iter().flatten().copied())
+                    .collect(),
+            )
+        };
+        let nums = |get: &dyn Fn(&fibernet::RheometerPoint) -> f64| -> PyResult<Py<PyAny>> {
+            if batch.is_empty() {
+                Ok(opt(py, Some(get(&xs[0]))))
+            } else {
+                array(py, batch, xs.iter().map(get).collect())
+            }
+        };
+        Ok(Self {
+            gamma: nums(&|x| x.gamma)?,
+            energy: nums(&|x| x.energy)?,
+            dw_dgamma: nums(&|x| x.dw_dgamma)?,
+            cauchy: mat(&|x| &x.cauchy)?,
+            piola: mat(&|x| &x.piola)?,
+            principal_stretches: array(
+                py,
+                &with(&[n]),
+                xs.iter()
+                    .flat_map(|x| x.principal_stretches.iter().copied())
+                    .collect(),
+            )?,
+            fb: nums(&|x| x.fb)?,
+        })
+    }
+}

@@ -84,7 +84,7 @@ def test_argument_errors():
         fibernet.Model(fibernet.PaperLaw(0.05), kernel="viral")
     with pytest.raises(fibernet.FiberError, match="cannot be broadcast together"):
         fibernet.limits(np.ones(3) * 0.5, np.ones(4))
-    with pytest.raises(TypeError, match="law must be a fibernet.PaperLaw or fibernet.LinearLaw, got str"):
+    with pytest.raises(TypeError, match="law must be a fibernet.PaperLaw, fibernet.LinearLaw or fibernet.SaenopyLaw, got str"):
         fibernet.Model("paper")
     with pytest.raises(TypeError, match="reduced must be a number or an array of numbers"):
         PAPER.uniaxial(reduced="half")

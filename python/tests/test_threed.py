@@ -1,0 +1,185 @@
+"""Three dimensions and saenopy's law from Python, against the command line's JSON to the last
+bit (the same Rust code), plus shapes, pickling and refusals."""
+
+import pickle
+
+import numpy as np
+import pytest
+
+import fibernet
+from conftest import assert_same_record, cli_error, cli_json, same
+
+SAENOPY = ["--law", "saenopy", "--k", "1645", "--d0", "0.0008", "--lambda-s", "0.0075", "--ds", "0.033"]
+
+
+def collagen():
+    return fibernet.SaenopyLaw(1645, 0.0008, 0.0075, 0.033)
+
+
+def assert_same_nested(ref, got):
+    got = np.asarray(got)
+    ref = np.asarray(ref, dtype=np.float64)
+    assert ref.shape == got.shape
+    for r, g in zip(ref.ravel(), got.ravel()):
+        assert same(float(r), float(g)), (r, g)
+
+
+def assert_same_state(ref, got):
+    for key, value in ref.items():
+        v = getattr(got, key)
+        if isinstance(value, list):
+            assert_same_nested(value, v)
+        elif key == "dim":
+            assert v == value
+        else:
+            assert same(value, v), (key, value, v)
+
+
+@pytest.mark.parametrize(
+    "flags,law",
+    [
+        (["--eta", "0.05", "--eps-star", "0.3"], lambda: fibernet.PaperLaw(0.05, 0.3)),
+        (SAENOPY, collagen),
+        (["--law", "linear"], lambda: fibernet.LinearLaw()),
+    ],
+)
+@pytest.mark.parametrize(
+    "dim,f",
+    [
+        (2, [[1.1, 0.2], [-0.05, 0.95]]),
+        (3, [[1.05, 0.1, 0.0], [0.0, 0.98, 0.02], [0.01, 0.0, 1.01]]),
+    ],
+)
+def test_stress_state_equals_the_cli(flags, law, dim, f):
+    text = ";".join(",".join(repr(x) for x in row) for row in f)
+    ref = cli_json("stress", *flags, "--dim", str(dim), "--deformation", text)
+    got = fibernet.Model(law()).stress_state(f)
+    assert set(ref) == set(got.keys())
+    assert_same_state(ref, got)
+    assert got.piola.shape == (dim, dim) and got.piola.dtype == np.float64
+    assert isinstance(got.energy, float)
+
+
+def test_stress_state_of_a_stack_equals_each_matrix():
+    model = fibernet.Model(fibernet.PaperLaw(0.05, 0.3))
+    rng = np.random.default_rng(3)
+    stack = np.eye(3) + 0.05 * rng.standard_normal((2, 4, 3, 3))
+    got = model.stress_state(stack)
+    assert got.energy.shape == (2, 4) and got.cauchy.shape == (2, 4, 3, 3)
+    assert got.principal_stretches.shape == (2, 4, 3)
+    for i in range(2):
+        for j in range(4):
+            one = model.stress_state(stack[i, j])
+            assert one.energy == got.energy[i, j]
+            assert np.array_equal(one.cauchy, got.cauchy[i, j])
+
+
+@pytest.mark.parametrize("kind", ["shear", "extension"])
+@pytest.mark.parametrize("dim", [2, 3])
+def test_rheometer_equals_the_cli(kind, dim):
+    gamma = 0.05 if kind == "shear" else 1.05
+    ref = cli_json(kind, *SAENOPY, "--dim", str(dim), "--gamma", repr(gamma))
+    model = fibernet.Model(collagen())
+    got = getattr(model, kind)(gamma, dim=dim)
+    assert set(ref) == set(got.keys())
+    assert_same_state(ref, got)
+    # An array of gamma: each entry equals the single point.
+    gs = np.array([gamma, 2 * gamma - (kind == "extension")])
+    many = getattr(model, kind)(gs, dim=dim)
+    assert many.dw_dgamma.shape == (2,) and many.cauchy.shape == (2, dim, dim)
+    assert many.dw_dgamma[0] == got.dw_dgamma
+
+
+@pytest.mark.parametrize(
+    "flags,kwargs",
+    [(["--reduced", "0.5"], {"reduced": 0.5}), (["--reduced", "0.99"], {"reduced": 0.99})],
+)
+def test_uniaxial_3d_equals_the_cli(flags, kwargs):
+    ref = cli_json("uniaxial", "--dim", "3", "--eta", "0.05", "--eps-star", "0.3", *flags)
+    got = fibernet.Model(fibernet.PaperLaw(0.05, 0.3)).uniaxial(dim=3, **kwargs)
+    assert set(ref) == set(got.keys())
+    assert_same_record(ref, got, logged={"lambda_x", "k", "rho", "sigma_zz", "e_zz", "e_tangent"})
+
+
+def test_sweep_3d_equals_the_cli():
+    ref = cli_json("uniaxial", "--dim", "3", "--eta", "0.05", "--eps-star", "0.3", "--sweep", "7")
+    got = fibernet.Model(fibernet.PaperLaw(0.05, 0.3)).sweep(7, dim=3)
+    points = ref["points"] if isinstance(ref, dict) else ref
+    assert len(points) == 7 and got.nu.shape == (7,)
+    for i, p in enumerate(points):
+        for key, value in p.items():
+            assert same(value, getattr(got, key)[i]), (key, i)
+
+
+def test_saenopy_uniaxial_3d_equals_the_cli():
+    ref = cli_json("uniaxial", *SAENOPY, "--dim", "3", "--stretch", "1.05")
+    got = fibernet.Model(collagen()).uniaxial(stretch=1.05, dim=3)
+    assert_same_record(ref, got)
+
+
+def test_saenopy_law_values_pickles_and_repr():
+    law = collagen()
+    assert law.k == 1645 and law.d0 == 0.0008 and law.lambda_s == 0.0075 and law.ds == 0.033
+    assert law.eta == 1.0 and law.eps_star == np.inf
+    # T = k e between 0 and lambda_s; deep in compression T -> -k d0.
+    assert law.tension(0.005) == 1645 * 0.005
+    assert abs(law.tension(-0.5) / (-1645 * 0.0008) - 1) < 1e-15
+    assert law.energy(np.array([0.0, 0.001])).shape == (2,)
+    assert pickle.loads(pickle.dumps(law)) == law
+    linear = fibernet.SaenopyLaw(2.0)
+    assert linear.d0 is None and pickle.loads(pickle.dumps(linear)) == linear
+    assert repr(law) == "SaenopyLaw(k=1645.0, d0=0.0008, lambda_s=0.0075, ds=0.033)"
+    model = fibernet.Model(law)
+    assert pickle.loads(pickle.dumps(model)) == model
+    assert isinstance(model.law, fibernet.SaenopyLaw)
+    assert repr(model).startswith("Model(SaenopyLaw(k=1645.0")
+
+
+@pytest.mark.parametrize(
+    "args,call",
+    [
+        (["--law", "saenopy", "--k", "-1"], lambda: fibernet.SaenopyLaw(-1.0)),
+        (
+            ["--law", "saenopy", "--k", "1", "--lambda-s", "0.1"],
+            lambda: fibernet.SaenopyLaw(1.0, lambda_s=0.1),
+        ),
+        (
+            ["--law", "saenopy", "--k", "1", "--d0", "0"],
+            lambda: fibernet.SaenopyLaw(1.0, d0=0.0),
+        ),
+    ],
+)
+def test_saenopy_law_errors_equal_the_cli(args, call):
+    message = cli_error("stress", *args, "--deformation", "1,0;0,1")
+    with pytest.raises(fibernet.FiberError) as e:
+        call()
+    assert str(e.value) == message
+
+
+def test_refusals():
+    model = fibernet.Model(fibernet.PaperLaw(0.05, 0.3))
+    with pytest.raises(fibernet.FiberError, match="2 x 2 or 3 x 3"):
+        model.stress_state(np.eye(4))
+    with pytest.raises(fibernet.FiberError, match="2 x 2 or 3 x 3"):
+        model.stress_state([1.0, 2.0])
+    with pytest.raises(fibernet.FiberError, match="det F > 0"):
+        model.stress_state([[1.0, 0.0], [0.0, -1.0]])
+    with pytest.raises(fibernet.FiberError):
+        model.stress_state([[np.nan, 0.0], [0.0, 1.0]])
+    with pytest.raises(fibernet.FiberError, match="possible values: 2, 3"):
+        model.uniaxial(reduced=0.5, dim=4)
+    with pytest.raises(fibernet.FiberError):
+        model.extension(-1.0, dim=3)
+    # The lock: a fiber strain at or beyond eps* is refused, never a NaN.
+    with pytest.raises(fibernet.FiberError):
+        model.stress_state([[1.4, 0.0], [0.0, 1.0]])
+    # saenopy's law is refused where the command line refuses it (derivations, networks).
+    saen = fibernet.Model(collagen())
+    message = cli_error("derive", "far-field", *SAENOPY)
+    with pytest.raises(fibernet.FiberError) as e:
+        saen.derive("far-field")
+    assert str(e.value) == message
+    net = fibernet.generate(width=8, height=8, z=8, seed=1)
+    with pytest.raises(fibernet.FiberError) as e:
+        saen.network_uniaxial(net, max_stretch=1.01, steps=1)
+    assert str(e.value) == message
