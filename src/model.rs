@@ -15,6 +15,7 @@
 //! ```
 
 use crate::analytic::limits::{Limits, limits};
+use crate::analytic::sphere_limits::SphereLimits;
 use crate::asymptotic::far_field::{FarFieldCurve, far_field_curve};
 use crate::asymptotic::near_lock::{NearLock, near_lock};
 use crate::asymptotic::series::{SmallStretchSeries, small_stretch_series};
@@ -27,7 +28,9 @@ use crate::kernel::stress::{Stress, stress};
 use crate::kinematics::Deformation;
 use crate::law::{FiberLaw, Law, check_law};
 use crate::network::{Network, NetworkSweep, NetworkUniaxialOptions, network_uniaxial};
-use crate::problems::cell::{CellFields, CellSolution, solve_cell, traction_curve};
+use crate::problems::cell::{
+    CellFields, CellSolution, solve_cell, solve_cell_in, traction_curve, traction_curve_in,
+};
 use crate::problems::uniaxial::{UniaxialPoint, solve_uniaxial, sweep_uniaxial_with_progress};
 use crate::problems::uniaxial_sphere::{solve_uniaxial_sphere, sweep_uniaxial_sphere};
 use serde::Serialize;
@@ -286,6 +289,63 @@ impl<L: FiberLaw + Clone> Model<L> {
                 })
             })
             .collect()
+    }
+
+    /// The contracting cell in `dim` dimensions (3D: the spherical cell).
+    ///
+    /// # Errors
+    /// As [`crate::problems::cell::solve_cell_in`].
+    pub fn cell_in(
+        &self,
+        dim: Dim,
+        load: CellLoad,
+        outer: Outer,
+        opts: &CellOptions,
+    ) -> Result<Cell<L>, FiberError> {
+        let solution = check_cell(solve_cell_in(
+            &self.law,
+            self.kernel,
+            dim,
+            load,
+            outer,
+            opts,
+        )?)?;
+        Ok(Cell {
+            model: self.clone(),
+            solution,
+        })
+    }
+
+    /// The traction–contraction curve of the infinite medium in `dim` dimensions.
+    ///
+    /// # Errors
+    /// As [`crate::problems::cell::traction_curve_in`].
+    pub fn traction_curve_in(
+        &self,
+        dim: Dim,
+        contractions: &[f64],
+        opts: &CellOptions,
+    ) -> Result<Vec<Cell<L>>, FiberError> {
+        traction_curve_in(&self.law, self.kernel, dim, contractions, opts)?
+            .into_iter()
+            .map(|s| {
+                Ok(Cell {
+                    model: self.clone(),
+                    solution: check_cell(s)?,
+                })
+            })
+            .collect()
+    }
+
+    /// Every closed-form limit in three dimensions (small strain, the spherical cell's far
+    /// field, lock).
+    ///
+    /// # Errors
+    /// As [`crate::analytic::sphere_limits::limits`].
+    pub fn limits_sphere(&self) -> Result<SphereLimits, FiberError> {
+        let l = crate::analytic::sphere_limits::limits(&self.law)?;
+        not_nan(l.nu_c + l.e0_zz + l.n3 + l.fb_far, "the limits")?;
+        Ok(l)
     }
 
     /// Every closed-form limit (small strain, far field, lock).

@@ -9,6 +9,9 @@
 //! * [`limits`]: every limit of one law at once (`fibernet limits`).
 //! * [`lock`]: limits at the stiffening lock (eq:nuinf and the buckled fraction there).
 //! * [`sphere`]: the 3D small-strain closed forms (`nu_c`, `E0_zz`, a quintic in `cos alpha0`).
+//! * [`sphere_far_field`]: the spherical cell's far-field exponent `n3(eta)` (a septic in
+//!   `cos alpha0`), its cone, decay laws, eta laws; the 3D lock.
+//! * [`sphere_limits`]: every 3D limit of one law (`fibernet limits --dim 3`).
 
 pub mod eta_laws;
 pub mod far_field;
@@ -16,3 +19,5 @@ pub mod limits;
 pub mod lock;
 pub mod small_strain;
 pub mod sphere;
+pub mod sphere_far_field;
+pub mod sphere_limits;

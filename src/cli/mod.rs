@@ -22,13 +22,18 @@ enum Command {
     Limits {
         #[command(flatten)]
         law: LawArgs,
+        /// Dimension of the network: 2 (circle) or 3 (sphere: 3D uniaxial small strain, the
+        /// spherical cell's far field n3, the 3D lock).
+        #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(2..=3))]
+        dim: u32,
         /// Print one JSON document.
         #[arg(long)]
         json: bool,
     },
     /// Uniaxial stretch with traction-free sides: one point or a sweep.
     Uniaxial(UniaxialArgs),
-    /// A contracting cell in an infinite sheet or a bounded disc.
+    /// A contracting cell in an infinite sheet or a bounded disc (--dim 3: a spherical cell in an
+    /// infinite medium or a bounded sphere).
     Cell(CellArgs),
     /// A documented derivation (Markdown with LaTeX) evaluated at the law, with a cross-check.
     Derive {
@@ -97,6 +102,10 @@ struct CellArgs {
     /// Infinite sheet: radius R/Rc of the far-field start.
     #[arg(long = "far-start", default_value = "1e5", value_parser = parse_far_start, allow_negative_numbers = true)]
     far_start: f64,
+    /// Dimension: 2 (a disc-shaped cell in a sheet) or 3 (a spherical cell; s3 is then
+    /// S3 = <P2(cos theta~)> about the radial axis).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(2..=3))]
+    dim: u32,
     /// Output format.
     #[arg(long, value_enum)]
     format: Option<Format>,
@@ -443,12 +452,13 @@ pub fn run() -> i32 {
 
 fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
     match cli.command {
-        Command::Limits { law, json } => {
-            let lim = law.model()?.limits()?;
-            out.push_str(&if json {
-                output::json(&lim)
+        Command::Limits { law, dim, json } => {
+            let model = law.model()?;
+            let format = if json { Format::Json } else { Format::Table };
+            out.push_str(&if dim == 3 {
+                output::render_one(&model.limits_sphere()?, format)
             } else {
-                output::render_one(&lim, Format::Table)
+                output::render_one(&model.limits()?, format)
             });
             Ok(())
         }
@@ -505,6 +515,7 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
 fn cell(args: CellArgs, out: &mut String) -> Result<(), UserError> {
     use fibernet::{CellLoad, CellOptions, Outer};
     let model = args.law.model()?;
+    let dim = fibernet::Dim::from_n(args.dim as usize)?;
     let format = if args.json {
         Format::Json
     } else {
@@ -545,7 +556,7 @@ fn cell(args: CellArgs, out: &mut String) -> Result<(), UserError> {
             .map(|i| args.max_contraction * i as f64 / m as f64)
             .collect();
         let sols: Vec<_> = model
-            .traction_curve(&us, &opts)?
+            .traction_curve_in(dim, &us, &opts)?
             .into_iter()
             .map(|c| c.into_solution())
             .collect();
@@ -557,7 +568,7 @@ fn cell(args: CellArgs, out: &mut String) -> Result<(), UserError> {
         (None, Some(t)) => CellLoad::Traction(t),
         _ => unreachable!("clap requires one of --contraction, --traction, --curve"),
     };
-    let sol = model.cell(load, outer, &opts)?;
+    let sol = model.cell_in(dim, load, outer, &opts)?;
     out.push_str(&output::render_cell(&*sol, format));
     Ok(())
 }

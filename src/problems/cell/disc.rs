@@ -3,7 +3,6 @@
 use super::fields::{Track, fields_from, grid, sample_points};
 use super::flow::Flow;
 use super::{CellLoad, CellOptions, CellSolution};
-use crate::analytic::far_field;
 use crate::error::FiberError;
 use crate::law::FiberLaw;
 use crate::numeric::roots::{Tolerance, newton_in_bracket};
@@ -47,15 +46,17 @@ pub(super) fn solve_bounded<L: FiberLaw>(
         }
     };
     // Start from the linear anisotropic annulus with the far-field cone:
-    // u = a R^-n + b R^n, u(R_out) = 0, u(Rc) = -uc  =>  er(R_out) = 2 n uc R_out^(-n-1)/(1 - R_out^(-2n)).
-    let n = far_field::exponent(flow.law.stiffness_ratio())?;
+    // u = a R^-n + b R^q, u(R_out) = 0, u(Rc) = -uc  =>
+    // er(R_out) = (q + n) uc R_out^(-n-1)/(1 - R_out^(-(q + n))), with q = n on the sheet and
+    // q = n3 - 1 on the sphere (the second root of the indicial equation).
+    let (n, gap) = flow.linear_modes()?;
     let uc_guess = match load {
         CellLoad::Contraction(u) => u,
         CellLoad::Traction(t) => (3.0 * t).min(0.5),
     };
     // 1 - R_out^(-2n) as -expm1(-2 n ln R_out): n is ~eta^(1/5)/... for a tiny eta, and the
     // difference would round to 0 (the limit n -> 0 is uc/(R_out ln R_out)).
-    let sigma0 = 2.0 * n * uc_guess * r_out.powf(-n - 1.0) / -(-2.0 * n * s_out).exp_m1();
+    let sigma0 = gap * uc_guess * r_out.powf(-n - 1.0) / -(-gap * s_out).exp_m1();
     // Bracket around the start by factors of 1.5; a failed shot counts as "past the load".
     let past = |sigma: f64| -> Result<(bool, f64), FiberError> {
         match value(sigma) {
@@ -145,7 +146,7 @@ pub(super) fn solve_bounded<L: FiberLaw>(
         r_max: opts.r_max.min(r_out),
         ..*opts
     };
-    let fields = fields_from(&sample_points(flow, &track, &grid(&o))?);
+    let fields = fields_from(&sample_points(flow, &track, &grid(&o))?, flow.dim);
     Ok(CellSolution {
         n: None,
         traction: bnd.sigma_rr,
@@ -153,6 +154,7 @@ pub(super) fn solve_bounded<L: FiberLaw>(
         boundary: bnd,
         amplitude: None,
         fields,
+        dim: flow.dim,
         track,
         scale: 1.0,
         law_factor: 1.0,

@@ -3,6 +3,7 @@
 use super::flow::Flow;
 use super::{CellFields, CellOptions, CellPoint};
 use crate::error::FiberError;
+use crate::kernel::general::Dim;
 use crate::law::FiberLaw;
 
 /// Where a solution's trajectory starts, so that fields can be sampled after the solve.
@@ -69,8 +70,11 @@ pub(super) fn sample_points<L: FiberLaw>(
         .collect())
 }
 
-pub(super) fn fields_from(pts: &[CellPoint]) -> CellFields {
-    let mut f = CellFields::default();
+pub(super) fn fields_from(pts: &[CellPoint], dim: Dim) -> CellFields {
+    let mut f = CellFields {
+        dim,
+        ..CellFields::default()
+    };
     for p in pts {
         let o = p.observables();
         f.r.push(p.r);

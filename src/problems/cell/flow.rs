@@ -4,7 +4,10 @@
 
 use super::{CellLoad, CellPoint};
 use crate::Number;
+use crate::asymptotic::far_field::{FarFieldCurve, far_field_curve};
 use crate::error::FiberError;
+use crate::kernel::general::Dim;
+use crate::kernel::sphere::axisymmetric_stress;
 use crate::kernel::stress::{Kernel, stress};
 use crate::kinematics::Deformation;
 use crate::law::FiberLaw;
@@ -21,10 +24,13 @@ pub(super) struct Local<D> {
     pub spp_lp: D,
 }
 
-/// The flow of one law and kernel.
+/// The flow of one law and kernel in one dimension: the sheet (2D, `Sigma` the Cauchy stress of
+/// `diag(lr, lp)`) or the sphere (3D, `Sigma` the Cauchy stress of `diag(lr, lt, lt)`, `lp` then
+/// standing for both tangential stretches).
 pub(super) struct Flow<'a, L> {
     pub law: &'a L,
     pub kernel: Kernel,
+    pub dim: Dim,
 }
 
 impl<L: FiberLaw> Clone for Flow<'_, L> {
@@ -35,8 +41,9 @@ impl<L: FiberLaw> Clone for Flow<'_, L> {
 impl<L: FiberLaw> Copy for Flow<'_, L> {}
 
 impl<'a, L: FiberLaw> Flow<'a, L> {
-    pub fn new(law: &'a L, kernel: Kernel) -> Self {
-        Self { law, kernel }
+    /// The flow in `dim` dimensions.
+    pub fn new_in(law: &'a L, kernel: Kernel, dim: Dim) -> Self {
+        Self { law, kernel, dim }
     }
 
     /// Stresses and partial derivatives at `(ep, er)`, from one kernel evaluation on duals.
@@ -44,13 +51,25 @@ impl<'a, L: FiberLaw> Flow<'a, L> {
         type V<D> = DualVec<D, Const<2>>;
         let r = V::<D>::from_re(er).derivative(0);
         let p = V::<D>::from_re(ep).derivative(1);
-        let st = stress(self.law, self.kernel, &Deformation::from_strains(r, p))?;
+        let (s11, s22) = match self.dim {
+            Dim::Two => {
+                let st = stress(self.law, self.kernel, &Deformation::from_strains(r, p))?;
+                (st.s11, st.s22)
+            }
+            Dim::Three => {
+                // sigma_i = l_i^2 I_i / J, J = lr lt^2 (kernel::sphere): sigma_rr = lr I_a/lt^2,
+                // sigma_tt = I_t/lr.
+                let [ia, it, _] = axisymmetric_stress(self.law, self.kernel, r, p)?;
+                let (lr, lt) = (r + 1.0, p + 1.0);
+                (ia * lr / (lt * lt), it / lr)
+            }
+        };
         let g = |d: V<D>| {
             let v = d.eps.unwrap_generic(Const::<2>, U1);
             (d.re, v[0], v[1])
         };
-        let (srr, srr_lr, srr_lp) = g(st.s11);
-        let (spp, _, spp_lp) = g(st.s22);
+        let (srr, srr_lr, srr_lp) = g(s11);
+        let (spp, _, spp_lp) = g(s22);
         Ok(Local {
             srr,
             spp,
@@ -60,21 +79,31 @@ impl<'a, L: FiberLaw> Flow<'a, L> {
         })
     }
 
-    /// Right-hand side `(dep/ds, der/ds)` of the autonomous system.
+    /// Right-hand side `(dep/ds, der/ds)` of the autonomous system; the hoop term carries the
+    /// number of tangential directions, `d - 1` (1 on the sheet, 2 on the sphere).
     pub fn rhs<D: Number>(&self, ep: D, er: D) -> Result<[D; 2], FiberError> {
         let l = self.local(ep, er)?;
         let lr = er + 1.0;
         let lp = ep + 1.0;
         let dep = er - ep;
-        let der = (-(lr * (l.srr - l.spp)) / lp - l.srr_lp * dep) / l.srr_lr;
+        let tangential = (self.dim.n() - 1) as f64;
+        let der = (-(lr * (l.srr - l.spp) * tangential) / lp - l.srr_lp * dep) / l.srr_lr;
         Ok([dep, der])
     }
 
     /// The state at one radius `r = R/Rc`.
     pub fn point(&self, r: f64, ep: f64, er: f64) -> Result<CellPoint, FiberError> {
         let l = self.local(ep, er)?;
-        let alpha0 = Deformation::from_strains(er, ep).crossover();
+        let (alpha0, fb) = match self.dim {
+            Dim::Two => {
+                let a0 = Deformation::from_strains(er, ep).crossover();
+                (a0, crate::kinematics::buckled_fraction(a0))
+            }
+            Dim::Three => super::sphere::crossover(self.law, self.kernel, er, ep)?,
+        };
         Ok(CellPoint {
+            dim: self.dim,
+            fb,
             r,
             ep,
             er,
@@ -83,6 +112,50 @@ impl<'a, L: FiberLaw> Flow<'a, L> {
             c_rr: l.srr_lr,
             c_pp: l.spp_lp,
             alpha0,
+        })
+    }
+
+    /// The far-field invariant curve `er = n eps + h eps^2` of the flow (2D:
+    /// `asymptotic::far_field`; 3D: `n3` with the curvature from the sphere kernel).
+    ///
+    /// # Errors
+    /// [`FiberError::EtaOutOfRange`] for a law whose stiffness ratio is outside `(0, 1]`.
+    pub fn far_field_curve(&self) -> Result<FarFieldCurve, FiberError> {
+        match self.dim {
+            Dim::Two => far_field_curve(self.law, self.kernel),
+            Dim::Three => super::sphere::far_field_curve(self),
+        }
+    }
+
+    /// The far-field starting strain of the infinite medium from the linear estimate `eps0`:
+    /// unchanged on the sheet; on the sphere at most `1e-5` of the law's strain scale of
+    /// nonlinearity, so that the start's `O(eps^3)` error stays below `1e-10` of the strain.
+    pub fn far_start_strain(&self, eps0: f64) -> f64 {
+        match self.dim {
+            Dim::Two => eps0,
+            Dim::Three => eps0.min(1e-5 * super::sphere::nonlinear_scale(self.law)),
+        }
+    }
+
+    /// The small-strain modes about the far-field cone: the decay exponent `n` and the gap
+    /// `q + n` to the second mode `R^q` (`q = n` on the sheet, `n3 - 1` on the sphere).
+    ///
+    /// # Errors
+    /// [`FiberError::EtaOutOfRange`] for a law whose stiffness ratio is outside `(0, 1]`.
+    pub fn linear_modes(&self) -> Result<(f64, f64), FiberError> {
+        let eta = self.law.stiffness_ratio();
+        Ok(match self.dim {
+            Dim::Two => {
+                let n = crate::analytic::far_field::exponent(eta)?;
+                (n, 2.0 * n)
+            }
+            Dim::Three => {
+                let n = crate::analytic::sphere_far_field::exponent(eta)?;
+                (
+                    n,
+                    n + crate::analytic::sphere_far_field::second_exponent(eta)?,
+                )
+            }
         })
     }
 

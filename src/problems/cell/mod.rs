@@ -27,13 +27,23 @@
 //! safeguarded Newton of [`crate::numeric::roots`].
 //!
 //! The integrator is `ode_solvers::Dop853` (Dormand–Prince 8(5,3)) at `rtol = 1e-13`.
+//!
+//! **The spherical cell** ([`solve_cell_in`] with [`Dim::Three`]; MODEL.md §11): the same code
+//! path with the dimension as a parameter. The stresses are those of `diag(lr, lt, lt)` from the
+//! axisymmetric sphere average (`kernel::sphere`), the hoop term of the flow carries the two
+//! tangential directions (`d sigma_rr/dr + 2 (sigma_rr - sigma_tt)/r = 0`), the far field is
+//! `u ~ R^-n3` ([`crate::analytic::sphere_far_field`]) with its curvature from the kernel
+//! (`sphere.rs`), and the observables are the 3D ones (`S3` about the radial axis,
+//! `rho = 1/(lr lt^2)`, the buckled fraction as a measure on the sphere).
 
 mod disc;
 mod fields;
 mod flow;
 mod sheet;
+mod sphere;
 
 use crate::error::FiberError;
+use crate::kernel::general::Dim;
 use crate::kernel::stress::Kernel;
 use crate::law::FiberLaw;
 use crate::observables::Observables;
@@ -84,24 +94,27 @@ impl Default for CellOptions {
     }
 }
 
-/// Fields of a cell solution at the sample radii (INTERFACE.md `cell`).
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+/// Fields of a cell solution at the sample radii (INTERFACE.md `cell`). Serialized with the keys
+/// of its dimension: the order parameter is `s` on the sheet and `s3` on the sphere.
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct CellFields {
+    /// The dimension of the solution (2: the sheet or disc; 3: the sphere).
+    pub dim: Dim,
     /// Reference radius `R/Rc`.
     pub r: Vec<f64>,
     /// Radial displacement `u_r/Rc`.
     pub u: Vec<f64>,
     /// Radial stretch.
     pub lambda_r: Vec<f64>,
-    /// Hoop stretch.
+    /// Hoop stretch (3D: `lambda_theta = lambda_phi`).
     pub lambda_phi: Vec<f64>,
     /// Anisotropy `k = lr/lp`.
     pub k: Vec<f64>,
-    /// Nematic order.
+    /// Nematic order: `S` (2D), `S3 = <P2(cos theta~)>` about the radial axis (3D, key `s3`).
     pub s: Vec<f64>,
-    /// Density ratio `rho/rho0`.
+    /// Density ratio `rho/rho0` (3D: `1/(lr lt^2)`).
     pub rho: Vec<f64>,
-    /// Density excess `rho/rho0 - 1 = -(er + ep + er ep)/(lr lp)`, without cancellation.
+    /// Density excess `rho/rho0 - 1`, without cancellation.
     pub rho_excess: Vec<f64>,
     /// Buckled fraction.
     pub fb: Vec<f64>,
@@ -113,15 +126,43 @@ pub struct CellFields {
     pub sigma_pp: Vec<f64>,
     /// `C_rr = dSigma_rr/dlr` (eq:tangent_moduli).
     pub c_rr: Vec<f64>,
-    /// `C_pp = dSigma_pp/dlp` (eq:tangent_moduli).
+    /// `C_pp = dSigma_pp/dlp` (eq:tangent_moduli; 3D: both tangential stretches together).
     pub c_pp: Vec<f64>,
     /// Local exponent `-d ln|u| / d ln R = -er/ep`.
     pub local_exponent: Vec<f64>,
 }
 
+impl Serialize for CellFields {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut m = s.serialize_struct("CellFields", 15)?;
+        m.serialize_field("r", &self.r)?;
+        m.serialize_field("u", &self.u)?;
+        m.serialize_field("lambda_r", &self.lambda_r)?;
+        m.serialize_field("lambda_phi", &self.lambda_phi)?;
+        m.serialize_field("k", &self.k)?;
+        match self.dim {
+            Dim::Two => m.serialize_field("s", &self.s)?,
+            Dim::Three => m.serialize_field("s3", &self.s)?,
+        }
+        m.serialize_field("rho", &self.rho)?;
+        m.serialize_field("rho_excess", &self.rho_excess)?;
+        m.serialize_field("fb", &self.fb)?;
+        m.serialize_field("alpha0", &self.alpha0)?;
+        m.serialize_field("sigma_rr", &self.sigma_rr)?;
+        m.serialize_field("sigma_pp", &self.sigma_pp)?;
+        m.serialize_field("c_rr", &self.c_rr)?;
+        m.serialize_field("c_pp", &self.c_pp)?;
+        m.serialize_field("local_exponent", &self.local_exponent)?;
+        m.end()
+    }
+}
+
 /// The local state at one radius.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct CellPoint {
+    /// The dimension (the sheet or the sphere).
+    pub dim: Dim,
     /// `R/Rc`.
     pub r: f64,
     /// Hoop strain `ep = u/R`.
@@ -138,6 +179,9 @@ pub struct CellPoint {
     pub c_pp: f64,
     /// Crossover angle.
     pub alpha0: f64,
+    /// Buckled fraction (2D: `1 - 2 alpha0/pi`; 3D: the measure of the buckled directions on
+    /// the sphere, from the kernel).
+    pub fb: f64,
 }
 
 impl CellPoint {
@@ -155,9 +199,13 @@ impl CellPoint {
         }
     }
 
-    /// `k`, `S`, `rho`, `fb` of the local deformation `diag(lr, lp)`.
+    /// `k`, `S`, `rho`, `fb` of the local deformation `diag(lr, lp)` (3D: `diag(lr, lt, lt)`,
+    /// with `S3` in the field `s`).
     pub fn observables(&self) -> Observables {
-        Observables::from_strains(self.er, self.ep)
+        match self.dim {
+            Dim::Two => Observables::from_strains(self.er, self.ep),
+            Dim::Three => sphere::observables(self),
+        }
     }
 }
 
@@ -176,6 +224,7 @@ pub struct CellSolution {
     pub amplitude: Option<f64>,
     /// Field samples (empty unless requested).
     pub fields: CellFields,
+    dim: Dim,
     track: Track,
     /// The factor the strains and stresses of the integrated trajectory are multiplied by: `1`,
     /// or below `1` for a load under [`TINY_LOAD`] (solved at that load and scaled, module docs).
@@ -192,7 +241,10 @@ struct CellSolutionSer<'a> {
     lambda_r_c: f64,
     lambda_phi_c: f64,
     k_c: f64,
-    s_c: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    s_c: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    s3_c: Option<f64>,
     rho_c: f64,
     fb_c: f64,
     traction: f64,
@@ -208,7 +260,8 @@ impl Serialize for CellSolution {
             lambda_r_c: self.lambda_r_c(),
             lambda_phi_c: self.lambda_phi_c(),
             k_c: self.k_c(),
-            s_c: self.s_c(),
+            s_c: (self.dim == Dim::Two).then(|| self.s_c()),
+            s3_c: (self.dim == Dim::Three).then(|| self.s_c()),
             rho_c: self.rho_c(),
             fb_c: self.fb_c(),
             traction: self.traction,
@@ -253,14 +306,14 @@ impl CellSolution {
         ln_r: &[f64],
     ) -> Result<CellFields, FiberError> {
         if self.law_factor == 1.0 {
-            return self.fields_on(Flow::new(law, kernel), ln_r);
+            return self.fields_on(Flow::new_in(law, kernel, self.dim), ln_r);
         }
         let scaled = law
             .rescaled(self.law_factor)
             .ok_or(FiberError::Unsupported {
                 what: "this law cannot be rescaled for a tiny load",
             })?;
-        self.fields_on(Flow::new(&scaled, kernel), ln_r)
+        self.fields_on(Flow::new_in(&scaled, kernel, self.dim), ln_r)
     }
 
     /// The fields at `ln(R/Rc)` for each value of `ln_r`, scaled as the solution is.
@@ -273,7 +326,12 @@ impl CellSolution {
             .into_iter()
             .map(|p| p.scaled(self.scale))
             .collect();
-        Ok(fields_from(&pts))
+        Ok(fields_from(&pts, self.dim))
+    }
+
+    /// The dimension it was solved in.
+    pub fn dim(&self) -> Dim {
+        self.dim
     }
 
     /// `lr(Rc)`.
@@ -288,7 +346,7 @@ impl CellSolution {
     pub fn k_c(&self) -> f64 {
         self.boundary.observables().k
     }
-    /// `S(Rc)`.
+    /// `S(Rc)` (3D: `S3(Rc)`).
     pub fn s_c(&self) -> f64 {
         self.boundary.observables().s
     }
@@ -370,6 +428,30 @@ pub fn solve_cell<L: FiberLaw>(
     outer: Outer,
     opts: &CellOptions,
 ) -> Result<CellSolution, FiberError> {
+    solve_cell_in(law, kernel, Dim::Two, load, outer, opts)
+}
+
+/// Solve the contracting-cell problem in `dim` dimensions: the disc or sheet ([`Dim::Two`], as
+/// [`solve_cell`]) or the spherical cell in an infinite medium or a sphere of radius `R_out`
+/// ([`Dim::Three`], module docs).
+///
+/// ```
+/// use fibernet::{LinearLaw, Kernel, Dim, problems::cell::{solve_cell_in, CellLoad, Outer, CellOptions}};
+/// let sol = solve_cell_in(&LinearLaw, Kernel::Virial, Dim::Three, CellLoad::Contraction(1e-6),
+///     Outer::Infinite, &CellOptions::default()).unwrap();
+/// assert!((sol.n.unwrap() - 2.0).abs() < 1e-14); // u ~ R^-2
+/// ```
+///
+/// # Errors
+/// As [`solve_cell`].
+pub fn solve_cell_in<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    dim: Dim,
+    load: CellLoad,
+    outer: Outer,
+    opts: &CellOptions,
+) -> Result<CellSolution, FiberError> {
     validate(load, outer, opts)?;
     let size = match load {
         CellLoad::Contraction(u) => u,
@@ -391,8 +473,8 @@ pub fn solve_cell<L: FiberLaw>(
         // above `TINY_LOAD`).
         let scaled = law.rescaled(f);
         let mut sol = match &scaled {
-            Some(l) => solve_cell(l, kernel, big, outer, &bare)?,
-            None => solve_cell(law, kernel, big, outer, &bare)?,
+            Some(l) => solve_cell_in(l, kernel, dim, big, outer, &bare)?,
+            None => solve_cell_in(law, kernel, dim, big, outer, &bare)?,
         };
         sol.law_factor = if scaled.is_some() { f } else { 1.0 };
         sol.scale = f.recip();
@@ -415,12 +497,13 @@ pub fn solve_cell<L: FiberLaw>(
         }
         return Ok(sol);
     }
+    let flow = Flow::new_in(law, kernel, dim);
     match outer {
         Outer::Infinite => {
-            let mut sols = sheet::solve_infinite(Flow::new(law, kernel), &[load], opts)?;
+            let mut sols = sheet::solve_infinite(flow, &[load], opts)?;
             Ok(sols.remove(0))
         }
-        Outer::Fixed(r_out) => disc::solve_bounded(Flow::new(law, kernel), load, r_out, opts),
+        Outer::Fixed(r_out) => disc::solve_bounded(flow, load, r_out, opts),
     }
 }
 
@@ -435,6 +518,20 @@ pub fn traction_curve<L: FiberLaw>(
     contractions: &[f64],
     opts: &CellOptions,
 ) -> Result<Vec<CellSolution>, FiberError> {
+    traction_curve_in(law, kernel, Dim::Two, contractions, opts)
+}
+
+/// [`traction_curve`] in `dim` dimensions (3D: the spherical cell in an infinite medium).
+///
+/// # Errors
+/// As [`solve_cell`].
+pub fn traction_curve_in<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    dim: Dim,
+    contractions: &[f64],
+    opts: &CellOptions,
+) -> Result<Vec<CellSolution>, FiberError> {
     if contractions.is_empty() {
         return Ok(Vec::new());
     }
@@ -446,5 +543,5 @@ pub fn traction_curve<L: FiberLaw>(
         validate(*l, Outer::Infinite, opts)?;
     }
     let o = CellOptions { points: 0, ..*opts };
-    sheet::solve_infinite(Flow::new(law, kernel), &loads, &o)
+    sheet::solve_infinite(Flow::new_in(law, kernel, dim), &loads, &o)
 }

@@ -4,7 +4,6 @@
 use super::fields::{Track, fields_from, grid, sample_points};
 use super::flow::Flow;
 use super::{CellLoad, CellOptions, CellSolution};
-use crate::asymptotic::far_field::far_field_curve;
 use crate::error::FiberError;
 use crate::law::FiberLaw;
 use crate::numeric::ode::{OdeEnd, Stop};
@@ -17,7 +16,7 @@ pub(super) fn solve_infinite<L: FiberLaw>(
 ) -> Result<Vec<CellSolution>, FiberError> {
     // Start on the far-field invariant curve er = n eps + h eps^2 (asymptotic::far_field), where
     // the linear solution of the largest load reaches R/Rc = far_start.
-    let curve = far_field_curve(flow.law, flow.kernel)?;
+    let curve = flow.far_field_curve()?;
     let n = curve.n;
     let u_scale = loads
         .iter()
@@ -26,7 +25,7 @@ pub(super) fn solve_infinite<L: FiberLaw>(
             CellLoad::Traction(t) => (t * 3.0).min(0.5),
         })
         .fold(0.0f64, f64::max);
-    let eps0 = u_scale * opts.far_start.powf(-(n + 1.0));
+    let eps0 = flow.far_start_strain(u_scale * opts.far_start.powf(-(n + 1.0)));
     let y0 = curve.state(eps0);
     // Integrate inward (decreasing s) from s = 0 until every event has been passed.
     let mut order: Vec<usize> = (0..loads.len()).collect();
@@ -110,7 +109,7 @@ pub(super) fn solve_infinite<L: FiberLaw>(
                 value: opts.r_max,
             });
         }
-        let fields = fields_from(&sample_points(flow, &track, &grid(opts))?);
+        let fields = fields_from(&sample_points(flow, &track, &grid(opts))?, flow.dim);
         sols[i] = Some(CellSolution {
             n: Some(n),
             traction: bnd.sigma_rr,
@@ -118,6 +117,7 @@ pub(super) fn solve_infinite<L: FiberLaw>(
             boundary: bnd,
             amplitude: Some(amplitude),
             fields,
+            dim: flow.dim,
             track,
             scale: 1.0,
             law_factor: 1.0,
