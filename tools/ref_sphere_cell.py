@@ -104,14 +104,19 @@ def rk4(law, x0, x1, y0, n):
     return y
 
 
-def secant(f, x0, x1, tol=1e-15):
+def secant(f, x0, x1, tol=1e-14):
+    """Secant iteration; stops on a step below tol relative (the residual's rounding, ~1e-16,
+    bounds what is reachable) or when the residual stops changing."""
     f0, f1 = f(x0), f(x1)
-    for _ in range(40):
+    for _ in range(30):
+        if f1 == f0 or f1 == 0.0:
+            return x1
         x2 = x1 - f1 * (x1 - x0) / (f1 - f0)
-        if abs(x2 - x1) <= tol * abs(x2):
-            return x2
-        x0, f0, x1, f1 = x1, f1, x2, f(x2)
-    return x1
+        x0, f0, x1 = x1, f1, x2
+        if abs(x1 - x0) <= tol * abs(x1):
+            return x1
+        f1 = f(x1)
+    raise RuntimeError("secant did not converge")
 
 
 def sigma_rr(law, y):

@@ -507,6 +507,21 @@ pub fn solve_cell_in<L: FiberLaw>(
     }
 }
 
+/// The far-field invariant curve `er = n eps + h eps^2` the infinite-medium solver starts on, in
+/// `dim` dimensions (2D: [`crate::asymptotic::far_field::far_field_curve`]; 3D: `n3` of
+/// [`crate::analytic::sphere_far_field`] with the curvature from the sphere kernel, and `g0` the
+/// kernel's value of `-n3 (n3 + 1)`).
+///
+/// # Errors
+/// [`FiberError::EtaOutOfRange`] for a law whose stiffness ratio is outside `(0, 1]`.
+pub fn far_field_curve_in<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    dim: Dim,
+) -> Result<crate::asymptotic::far_field::FarFieldCurve, FiberError> {
+    Flow::new_in(law, kernel, dim).far_field_curve()
+}
+
 /// The traction–contraction curve of the infinite sheet: one integration of the far-field
 /// trajectory with one event per contraction (no fields).
 ///
