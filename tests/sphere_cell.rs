@@ -234,3 +234,146 @@ fn bad_input_is_refused() {
         Err(FiberError::OutOfRange { .. })
     ));
 }
+
+#[test]
+fn lock_limits_in_3d() {
+    // 3D uniaxial stretch toward the lock: fb = c0 with c0^2 = (1 - lx^2)/(lz^2 - lx^2) (so
+    // fb -> 1/(1 + eps*) = analytic::sphere_far_field::fb_lock as lx -> 0), nu = (1 - lx)/(lz - 1)
+    // -> 1/eps*. lx -> 0 only as a power of delta = 1 + eps* - lz: the taut average grows like
+    // (R*/L^3) ln(1/delta), the buckled one like (eta/(2L)) ln(1/lx), so
+    // d ln lx/d ln delta -> gamma = 2 eps*^3/(eta L^2) (MODEL.md §11): 0.639 here.
+    use fibernet::Stretch;
+    use fibernet::problems::uniaxial_sphere::solve_uniaxial_sphere;
+    let (eta, es) = (0.05, 0.3);
+    let law = PaperLaw::new(eta, es).unwrap();
+    let fbl = ff3::fb_lock(es).unwrap();
+    assert_eq!(fbl, 1.0 / 1.3);
+    let gamma = 2.0 * es.powi(3) / (eta * (1.0 + es) * (1.0 + es));
+    let mut pts = Vec::new();
+    let mut prev = (f64::INFINITY, f64::INFINITY);
+    for x in [0.99, 0.999, 0.9999, 0.99999] {
+        let p = solve_uniaxial_sphere(&law, Kernel::Virial, Stretch::Reduced(x)).unwrap();
+        let lz = 1.0 + es * x;
+        let (lx, fb) = (p.lambda_x, p.fb);
+        let c0 = ((1.0 - lx * lx) / ((lz - lx) * (lz + lx))).sqrt();
+        assert!((fb - c0).abs() < 1e-12, "X {x}: fb {fb} vs c0 {c0}");
+        let (dfb, dnu) = ((fb - fbl).abs(), (p.nu - 1.0 / es).abs());
+        assert!(
+            dfb < prev.0 && dnu < prev.1,
+            "X {x}: lx {lx}, fb {fb}, nu {}",
+            p.nu
+        );
+        prev = (dfb, dnu);
+        pts.push(((es * (1.0 - x)).ln(), lx.ln()));
+    }
+    let slope = |i: usize| (pts[i + 1].1 - pts[i].1) / (pts[i + 1].0 - pts[i].0);
+    let (s1, s2) = (slope(1), slope(2));
+    // The slope approaches gamma, closer at the smaller gaps.
+    assert!(
+        (s2 - gamma).abs() < 0.1 * gamma,
+        "slopes {s1}, {s2} vs {gamma}"
+    );
+    assert!(
+        (s2 - gamma).abs() < (s1 - gamma).abs(),
+        "slopes {s1}, {s2} vs {gamma}"
+    );
+}
+
+/// `tools/ref_sphere_cell.py` (NumPy: nominal-stress equilibrium, 40-point Gauss-Legendre sides
+/// of the cone, complex-step derivatives, RK4 on graded meshes with two Richardson
+/// extrapolations, secant shooting): `(eta, eps*, load, outer, lambda_r(Rc), sigma_rr(Rc),
+/// uc/Rc, u(2 Rc)/Rc)`.
+const CELL_REF: [(f64, f64, CellLoad, Outer, [f64; 4]); 6] = [
+    (
+        0.05,
+        0.3,
+        CellLoad::Contraction(0.3),
+        Outer::Infinite,
+        [
+            1.1656238917232506,
+            0.0975045590667993,
+            0.3,
+            -0.18750828553932652,
+        ],
+    ),
+    (
+        0.5,
+        0.3,
+        CellLoad::Contraction(0.2),
+        Outer::Infinite,
+        [
+            1.1740021790387198,
+            0.09796213139601219,
+            0.2,
+            -0.09165324284623157,
+        ],
+    ),
+    (
+        1.0,
+        f64::INFINITY,
+        CellLoad::Contraction(0.3),
+        Outer::Infinite,
+        [
+            1.5176928512607273,
+            0.174162982729515,
+            0.3,
+            -0.08277897079725996,
+        ],
+    ),
+    (
+        0.05,
+        0.3,
+        CellLoad::Traction(0.05),
+        Outer::Infinite,
+        [
+            1.1353032306514197,
+            0.05,
+            0.21376757787787407,
+            -0.12736464357568436,
+        ],
+    ),
+    (
+        0.05,
+        0.3,
+        CellLoad::Contraction(0.3),
+        Outer::Fixed(10.0),
+        [
+            1.1815860202772577,
+            0.13415348338998911,
+            0.3,
+            -0.1725884027484745,
+        ],
+    ),
+    (
+        0.5,
+        f64::INFINITY,
+        CellLoad::Contraction(0.1),
+        Outer::Fixed(5.0),
+        [
+            1.159629182084027,
+            0.027814157337777094,
+            0.1,
+            -0.02999815881359867,
+        ],
+    ),
+];
+
+#[test]
+fn spherical_cell_against_independent_solver() {
+    let mut worst = 0.0f64;
+    for (eta, es, load, outer, want) in CELL_REF {
+        let law = PaperLaw::new(eta, es).unwrap();
+        let s = sphere(&law, load, outer, &CellOptions::default());
+        let u2 = s.fields_at(&law, Kernel::Virial, &[2.0]).unwrap().u[0];
+        let got = [s.lambda_r_c(), s.traction, s.contraction, u2];
+        let errs: Vec<f64> = got.iter().zip(want).map(|(g, w)| rel(*g, w)).collect();
+        let shown: Vec<String> = errs.iter().map(|e| format!("{e:.1e}")).collect();
+        println!(
+            "eta {eta}, eps* {es}, {load:?}, {outer:?}: {}",
+            shown.join(", ")
+        );
+        worst = errs.iter().fold(worst, |a, &b| a.max(b));
+    }
+    println!("worst relative difference against tools/ref_sphere_cell.py: {worst:.1e}");
+    assert!(worst < 1e-10);
+}

@@ -47,9 +47,11 @@
 //! the measure of `c < c0`: `fb_far = c0 = 1/sqrt(1 + n3)`.
 //!
 //! **Lock of 3D uniaxial stretch** (`F = diag(lz, lx, lx)`, `lz -> 1 + eps*`): the taut average
-//! `I_t` diverges like `ln(1/delta)` near the axis (`delta = 1 + eps* - lz`), the buckled one is
-//! bounded by `eta ln(1/lx)/lz`, so `lx -> 0` as in 2D: `nu -> 1/eps*` and the crossover cone
-//! `c0^2 = (1 - lx^2)/(lz^2 - lx^2) -> 1/lz^2`, so `fb = c0 -> 1/(1 + eps*)` ([`fb_lock`]).
+//! `I_t` diverges like `(R*/L^3) ln(1/delta)` near the axis (`delta = 1 + eps* - lz`,
+//! `L = 1 + eps*`), the buckled one like `-(eta/(2L)) ln(1/lx)`, so `lx -> 0` as a power,
+//! `lx ~ delta^gamma`, `gamma = 2 eps*^3/(eta L^2)` (MODEL.md §11): `nu -> 1/eps*` and the
+//! crossover cone `c0^2 = (1 - lx^2)/(lz^2 - lx^2) -> 1/lz^2`, so `fb = c0 -> 1/(1 + eps*)`
+//! ([`fb_lock`]).
 
 use crate::error::FiberError;
 

@@ -127,13 +127,23 @@ impl<'a, L: FiberLaw> Flow<'a, L> {
         }
     }
 
-    /// The far-field starting strain of the infinite medium from the linear estimate `eps0`:
-    /// unchanged on the sheet; on the sphere at most `1e-5` of the law's strain scale of
-    /// nonlinearity, so that the start's `O(eps^3)` error stays below `1e-10` of the strain.
-    pub fn far_start_strain(&self, eps0: f64) -> f64 {
+    /// The far-field starting strain of the infinite medium, for a load of linear size
+    /// `u_scale` and the decay exponent `n`. On the sheet: the linear strain at
+    /// `R/Rc = far_start`. On the sphere the start is no farther out than needed: at
+    /// `far_start`, or closer, where the linear strain is `1e-6` (but beyond `10 r_max`); and
+    /// the strain at most `1e-5` of the law's scale of nonlinearity. The start's error,
+    /// `O(eps^3)` on the second-order curve, is then below `1e-12` of the strain, and shrinks
+    /// inward as `R^(2 n3 - 1)` (NUMERICS.md §12); the far-field segment, which costs most of
+    /// the steps, is some 40% shorter than from `1e5`.
+    pub fn far_start_strain(&self, u_scale: f64, n: f64, opts: &super::CellOptions) -> f64 {
+        let at = |r: f64| u_scale * r.powf(-(n + 1.0));
         match self.dim {
-            Dim::Two => eps0,
-            Dim::Three => eps0.min(1e-5 * super::sphere::nonlinear_scale(self.law)),
+            Dim::Two => at(opts.far_start),
+            Dim::Three => {
+                let r_strain = (u_scale / 1e-6).powf(1.0 / (n + 1.0));
+                let r0 = opts.far_start.min(r_strain.max(10.0 * opts.r_max));
+                at(r0).min(1e-5 * super::sphere::nonlinear_scale(self.law))
+            }
         }
     }
 

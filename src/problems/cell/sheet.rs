@@ -25,7 +25,7 @@ pub(super) fn solve_infinite<L: FiberLaw>(
             CellLoad::Traction(t) => (t * 3.0).min(0.5),
         })
         .fold(0.0f64, f64::max);
-    let eps0 = flow.far_start_strain(u_scale * opts.far_start.powf(-(n + 1.0)));
+    let eps0 = flow.far_start_strain(u_scale, n, opts);
     let y0 = curve.state(eps0);
     // Integrate inward (decreasing s) from s = 0 until every event has been passed.
     let mut order: Vec<usize> = (0..loads.len()).collect();

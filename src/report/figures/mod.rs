@@ -21,6 +21,7 @@
 
 mod cell;
 mod plot;
+mod sphere;
 mod uniaxial;
 
 use crate::FiberError;
@@ -28,6 +29,7 @@ use std::path::Path;
 use thiserror::Error;
 
 pub use cell::render_cell;
+pub use sphere::render_sphere;
 pub use uniaxial::render_uniaxial;
 
 /// Buckling ratios of the panels that vary `eta` (with `eps* = 0.3`).
