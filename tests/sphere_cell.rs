@@ -290,10 +290,10 @@ const CELL_REF: [(f64, f64, CellLoad, Outer, [f64; 4]); 6] = [
         CellLoad::Contraction(0.3),
         Outer::Infinite,
         [
-            1.1656238917232506,
-            0.0975045590667993,
+            1.1656238917232382,
+            0.09750455906677466,
             0.3,
-            -0.18750828553932652,
+            -0.1875082853022374,
         ],
     ),
     (
@@ -302,10 +302,10 @@ const CELL_REF: [(f64, f64, CellLoad, Outer, [f64; 4]); 6] = [
         CellLoad::Contraction(0.2),
         Outer::Infinite,
         [
-            1.1740021790387198,
-            0.09796213139601219,
+            1.1740021790387452,
+            0.0979621313960651,
             0.2,
-            -0.09165324284623157,
+            -0.0916532423888828,
         ],
     ),
     (
@@ -314,10 +314,10 @@ const CELL_REF: [(f64, f64, CellLoad, Outer, [f64; 4]); 6] = [
         CellLoad::Contraction(0.3),
         Outer::Infinite,
         [
-            1.5176928512607273,
-            0.174162982729515,
+            1.5176928512607895,
+            0.17416298272955025,
             0.3,
-            -0.08277897079725996,
+            -0.08277896991176051,
         ],
     ),
     (
@@ -326,10 +326,10 @@ const CELL_REF: [(f64, f64, CellLoad, Outer, [f64; 4]); 6] = [
         CellLoad::Traction(0.05),
         Outer::Infinite,
         [
-            1.1353032306514197,
+            1.1353032306514195,
             0.05,
-            0.21376757787787407,
-            -0.12736464357568436,
+            0.21376757787789621,
+            -0.12736464340942066,
         ],
     ),
     (
@@ -360,7 +360,7 @@ const CELL_REF: [(f64, f64, CellLoad, Outer, [f64; 4]); 6] = [
 
 #[test]
 fn spherical_cell_against_independent_solver() {
-    let mut worst = 0.0f64;
+    let (mut worst, mut worst_u2) = (0.0f64, 0.0f64);
     for (eta, es, load, outer, want) in CELL_REF {
         let law = PaperLaw::new(eta, es).unwrap();
         let s = sphere(&law, load, outer, &CellOptions::default());
@@ -372,8 +372,13 @@ fn spherical_cell_against_independent_solver() {
             "eta {eta}, eps* {es}, {load:?}, {outer:?}: {}",
             shown.join(", ")
         );
-        worst = errs.iter().fold(worst, |a, &b| a.max(b));
+        worst = errs[..3].iter().fold(worst, |a, &b| a.max(b));
+        worst_u2 = worst_u2.max(errs[3]);
     }
     println!("worst relative difference against tools/ref_sphere_cell.py: {worst:.1e}");
     assert!(worst < 1e-10);
+    println!("worst for u(2 Rc): {worst_u2:.1e}");
+    // u(2 Rc) of the reference is an integration to an interior radius, where its own error
+    // estimate (printed by the script) is up to 3.1e-10 for the infinite medium at n3 = 2.
+    assert!(worst_u2 < 5e-10);
 }
