@@ -282,7 +282,8 @@ fn lock_limits_in_3d() {
 /// `tools/ref_sphere_cell.py` (NumPy: nominal-stress equilibrium, 40-point Gauss-Legendre sides
 /// of the cone, complex-step derivatives, RK4 on graded meshes with two Richardson
 /// extrapolations, secant shooting): `(eta, eps*, load, outer, lambda_r(Rc), sigma_rr(Rc),
-/// uc/Rc, u(2 Rc)/Rc)`.
+/// uc/Rc, u(2 Rc)/Rc)`; the infinite-medium cases at `eta = 0.5` and 1 (`n3 >= 1.6`, where the
+/// interior value `u(2 Rc)` converges slowest) with `FINE=1` (the step levels halved).
 const CELL_REF: [(f64, f64, CellLoad, Outer, [f64; 4]); 6] = [
     (
         0.05,
@@ -302,10 +303,10 @@ const CELL_REF: [(f64, f64, CellLoad, Outer, [f64; 4]); 6] = [
         CellLoad::Contraction(0.2),
         Outer::Infinite,
         [
-            1.1740021790387452,
-            0.0979621313960651,
+            1.174002179038745,
+            0.09796213139606466,
             0.2,
-            -0.0916532423888828,
+            -0.09165324240349632,
         ],
     ),
     (
@@ -314,10 +315,10 @@ const CELL_REF: [(f64, f64, CellLoad, Outer, [f64; 4]); 6] = [
         CellLoad::Contraction(0.3),
         Outer::Infinite,
         [
-            1.5176928512607895,
-            0.17416298272955025,
+            1.5176928512607868,
+            0.1741629827295482,
             0.3,
-            -0.08277896991176051,
+            -0.08277896993998068,
         ],
     ),
     (
@@ -378,7 +379,5 @@ fn spherical_cell_against_independent_solver() {
     println!("worst relative difference against tools/ref_sphere_cell.py: {worst:.1e}");
     assert!(worst < 1e-10);
     println!("worst for u(2 Rc): {worst_u2:.1e}");
-    // u(2 Rc) of the reference is an integration to an interior radius, where its own error
-    // estimate (printed by the script) is up to 3.1e-10 for the infinite medium at n3 = 2.
-    assert!(worst_u2 < 5e-10);
+    assert!(worst_u2 < 1e-10);
 }

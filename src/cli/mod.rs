@@ -99,7 +99,8 @@ struct CellArgs {
     /// Farthest field sample R/Rc, >= 1 (default 100, or R_out with --outer).
     #[arg(long = "r-max", value_parser = parse_r_max, allow_negative_numbers = true)]
     r_max: Option<f64>,
-    /// Infinite sheet: radius R/Rc of the far-field start.
+    /// Infinite sheet: radius R/Rc of the far-field start (--dim 3: at most this radius; the
+    /// start is closer where the linear strain is already 1e-6, but beyond 10 r-max).
     #[arg(long = "far-start", default_value = "1e5", value_parser = parse_far_start, allow_negative_numbers = true)]
     far_start: f64,
     /// Dimension: 2 (a disc-shaped cell in a sheet) or 3 (a spherical cell; s3 is then
