@@ -164,6 +164,21 @@ class Limits(_Record[T]):
     fb_lock: T | None
     def __init__(self, *values: Any) -> None: ...
 
+class SphereLimits(_Record[float]):
+    eta: float
+    eps_star: float | None
+    nu_c: float
+    alpha0_c: float
+    e0_zz: float
+    fb_small: float
+    rho_slope: float
+    n3: float
+    alpha0_far: float
+    fb_far: float
+    nu_lock: float | None
+    fb_lock: float | None
+    def __init__(self, *values: Any) -> None: ...
+
 class FarFieldCurve(_Record[T]):
     n: T
     h: T
@@ -190,6 +205,24 @@ class CellFields(_Record[T]):
     lambda_phi: T
     k: T
     s: T
+    rho: T
+    rho_excess: T
+    fb: T
+    alpha0: T
+    sigma_rr: T
+    sigma_pp: T
+    c_rr: T
+    c_pp: T
+    local_exponent: T
+    def __init__(self, *values: Any) -> None: ...
+
+class SphereCellFields(_Record[T]):
+    r: T
+    u: T
+    lambda_r: T
+    lambda_phi: T
+    k: T
+    s3: T
     rho: T
     rho_excess: T
     fb: T
@@ -247,6 +280,10 @@ class Cell:
     @property
     def s_c(self) -> float: ...
     @property
+    def s3_c(self) -> float | None: ...
+    @property
+    def dim(self) -> int: ...
+    @property
     def rho_c(self) -> float: ...
     @property
     def fb_c(self) -> float: ...
@@ -257,15 +294,15 @@ class Cell:
     @property
     def amplitude(self) -> float | None: ...
     @property
-    def fields(self) -> CellFields[F64]: ...
+    def fields(self) -> CellFields[F64] | SphereCellFields[F64]: ...
     @property
     def boundary(self) -> CellPoint: ...
     @property
     def model(self) -> Model: ...
     @overload
-    def fields_at(self, radii: float) -> CellFields[float]: ...
+    def fields_at(self, radii: float) -> CellFields[float] | SphereCellFields[float]: ...
     @overload
-    def fields_at(self, radii: ArrayLike) -> CellFields[F64]: ...
+    def fields_at(self, radii: ArrayLike) -> CellFields[F64] | SphereCellFields[F64]: ...
     def keys(self) -> list[str]: ...
     def to_dict(self) -> dict[str, Any]: ...
     def __getitem__(self, key: str) -> Any: ...
@@ -322,6 +359,7 @@ class Model:
         r_max: float | None = None,
         far_start: float = 1e5,
         rtol: float = 1e-13,
+        dim: Dim = 2,
     ) -> Cell: ...
     @overload
     def traction_curve(
@@ -331,7 +369,10 @@ class Model:
     def traction_curve(
         self, contractions: ArrayLike, far_start: float = 1e5, rtol: float = 1e-13
     ) -> CellCurve[F64]: ...
-    def limits(self) -> Limits[float]: ...
+    @overload
+    def limits(self, dim: Literal[2] = 2) -> Limits[float]: ...
+    @overload
+    def limits(self, dim: Literal[3]) -> SphereLimits: ...
     def series(self, order: int = 6) -> SmallStretchSeries: ...
     def far_field(self) -> FarFieldCurve[float]: ...
     def near_lock(self) -> NearLock: ...

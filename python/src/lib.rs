@@ -164,6 +164,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<records::NearLock>()?;
     m.add_class::<records::SmallStretchSeries>()?;
     m.add_class::<records::CellFields>()?;
+    m.add_class::<records::SphereCellFields>()?;
+    m.add_class::<records::SphereLimits>()?;
     m.add_class::<records::CellPoint>()?;
     m.add_class::<records::CellCurve>()?;
     m.add_class::<records::Figure>()?;

@@ -5,7 +5,7 @@ use crate::errors::{IntoPy, argument, detached};
 use crate::laws::{extract_law, law_object, paper_family, py_float, saenopy_repr};
 use crate::records::{
     CellCurve, CellFields, CellPoint, CurvePoint, FarFieldCurve, Limits, NearLock, RheometerPoint,
-    SmallStretchSeries, StressState, UniaxialPoint,
+    SmallStretchSeries, SphereCellFields, SphereLimits, StressState, UniaxialPoint,
 };
 use fibernet::{
     AnyLaw, CellLoad, CellOptions, Dim, Kernel, Law, Model, Outer, PaperLaw, Rheometer, Stretch,
@@ -64,6 +64,7 @@ struct CellArgs {
     load: CellLoad,
     outer: Outer,
     opts: CellOptions,
+    dim: Dim,
 }
 
 #[pymethods]
@@ -280,8 +281,11 @@ impl PyModel {
     /// `u ~ -A R^-n`) or `r(R_out) = R_out` (`outer=R_out/Rc > 1`). Fields are sampled at
     /// `points` radii log-spaced over `[1, r_max]` (`r_max` defaults to 100, or `outer`);
     /// `far_start` is where the inward integration starts (`R/Rc`, infinite sheet). Defaults are
-    /// those of `fibernet cell`.
-    #[pyo3(signature = (contraction = None, traction = None, outer = None, points = 50, r_max = None, far_start = 1e5, rtol = 1e-13))]
+    /// those of `fibernet cell`. `dim=3`: a spherical cell in an infinite medium (`u ~ -A
+    /// R^-n3`) or a bounded sphere, as `fibernet cell --dim 3` (keys `s3_c` and fields
+    /// `SphereCellFields` with `s3`; `far_start` is then the farthest start, the solver starting
+    /// closer where the linear strain is already `1e-6`).
+    #[pyo3(signature = (contraction = None, traction = None, outer = None, points = 50, r_max = None, far_start = 1e5, rtol = 1e-13, dim = 2))]
     #[allow(clippy::too_many_arguments)]
     fn cell(
         slf: &Bound<'_, Self>,
@@ -292,7 +296,9 @@ impl PyModel {
         r_max: Option<f64>,
         far_start: f64,
         rtol: f64,
+        dim: u32,
     ) -> PyResult<PyCell> {
+        let dim = parse_dim(dim)?;
         let load = match (contraction, traction) {
             (Some(u), None) => CellLoad::Contraction(u),
             (None, Some(t)) => CellLoad::Traction(t),
@@ -326,6 +332,7 @@ impl PyModel {
                 r_max,
                 rtol,
             },
+            dim,
         };
         solve_cell(slf, args)
     }
@@ -363,11 +370,22 @@ impl PyModel {
         CellCurve::of_many(py, &shape, &pts)
     }
 
-    /// Every closed-form limit of the law (small strain, far field, lock): a `Limits`.
-    fn limits(&self, py: Python<'_>) -> PyResult<Limits> {
+    /// Every closed-form limit of the law (small strain, far field, lock): a `Limits`; with
+    /// `dim=3` a `SphereLimits` (3D uniaxial small strain, the spherical cell's `n3`, the 3D
+    /// lock), as `fibernet limits --dim 3`.
+    #[pyo3(signature = (dim = 2))]
+    fn limits(&self, py: Python<'_>, dim: u32) -> PyResult<Py<PyAny>> {
         let m = self.inner;
-        let l = detached(py, || m.limits())?;
-        Ok(Limits::of(py, &l))
+        Ok(match parse_dim(dim)? {
+            Dim::Two => {
+                let l = detached(py, || m.limits())?;
+                Py::new(py, Limits::of(py, &l))?.into_any()
+            }
+            Dim::Three => {
+                let l = detached(py, || m.limits_sphere())?;
+                Py::new(py, SphereLimits::of(py, &l))?.into_any()
+            }
+        })
     }
 
     /// The small-stretch series of `nu`, `lambda_x`, `rho/rho0` and `E_zz` about `lz = 1` to
@@ -489,9 +507,11 @@ fn scalarize_curve(py: Python<'_>, c: CellCurve) -> PyResult<CellCurve> {
 fn solve_cell(model: &Bound<'_, PyModel>, args: CellArgs) -> PyResult<PyCell> {
     let py = model.py();
     let m = model.get().inner;
-    let cell = detached(py, || m.cell(args.load, args.outer, &args.opts))?;
+    let cell = detached(py, || {
+        m.cell_in(args.dim, args.load, args.outer, &args.opts)
+    })?;
     let n = cell.fields.r.len();
-    let fields = Py::new(py, CellFields::of(py, &Some(vec![n]), &cell.fields)?)?;
+    let fields = fields_record(py, args.dim, &Some(vec![n]), &cell.fields)?;
     let boundary = Py::new(py, CellPoint::of(py, &cell.boundary))?;
     Ok(PyCell {
         cell,
@@ -502,10 +522,23 @@ fn solve_cell(model: &Bound<'_, PyModel>, args: CellArgs) -> PyResult<PyCell> {
     })
 }
 
+/// The fields record of a cell of `dim` (`CellFields` or `SphereCellFields`).
+fn fields_record(
+    py: Python<'_>,
+    dim: Dim,
+    shape: &Option<Vec<usize>>,
+    f: &fibernet::CellFields,
+) -> PyResult<Py<PyAny>> {
+    Ok(match dim {
+        Dim::Two => Py::new(py, CellFields::of(py, shape, f)?)?.into_any(),
+        Dim::Three => Py::new(py, SphereCellFields::of(py, shape, f)?)?.into_any(),
+    })
+}
+
 /// Rebuild a pickled `Cell` by solving it again (the solve is deterministic, so the result is
 /// the same to the last bit).
 #[pyfunction]
-#[pyo3(signature = (model, contraction, traction, outer, points, r_max, far_start, rtol))]
+#[pyo3(signature = (model, contraction, traction, outer, points, r_max, far_start, rtol, dim = 2))]
 #[allow(clippy::too_many_arguments)]
 pub fn _rebuild_cell(
     model: &Bound<'_, PyModel>,
@@ -516,6 +549,7 @@ pub fn _rebuild_cell(
     r_max: f64,
     far_start: f64,
     rtol: f64,
+    dim: u32,
 ) -> PyResult<PyCell> {
     let load = match (contraction, traction) {
         (Some(u), _) => CellLoad::Contraction(u),
@@ -533,6 +567,7 @@ pub fn _rebuild_cell(
                 r_max,
                 rtol,
             },
+            dim: parse_dim(dim)?,
         },
     )
 }
@@ -546,23 +581,26 @@ pub struct PyCell {
     cell: fibernet::Cell<AnyLaw>,
     model: Py<PyModel>,
     args: CellArgs,
-    fields: Py<CellFields>,
+    fields: Py<PyAny>,
     boundary: Py<CellPoint>,
 }
 
-const CELL_KEYS: [&str; 11] = [
-    "n",
-    "lambda_r_c",
-    "lambda_phi_c",
-    "k_c",
-    "s_c",
-    "rho_c",
-    "fb_c",
-    "traction",
-    "contraction",
-    "amplitude",
-    "fields",
-];
+/// The keys of a cell in `dim` (as `fibernet cell --json`; `s3_c` in 3D).
+fn cell_keys(dim: Dim) -> [&'static str; 11] {
+    [
+        "n",
+        "lambda_r_c",
+        "lambda_phi_c",
+        "k_c",
+        if dim == Dim::Three { "s3_c" } else { "s_c" },
+        "rho_c",
+        "fb_c",
+        "traction",
+        "contraction",
+        "amplitude",
+        "fields",
+    ]
+}
 
 #[pymethods]
 impl PyCell {
@@ -586,10 +624,20 @@ impl PyCell {
     fn k_c(&self) -> f64 {
         self.cell.k_c()
     }
-    /// `S(Rc)`.
+    /// `S(Rc)` (a spherical cell: `S3(Rc)`, also as `s3_c`).
     #[getter]
     fn s_c(&self) -> f64 {
         self.cell.s_c()
+    }
+    /// `S3(Rc)` of a spherical cell (`None` for a planar one).
+    #[getter]
+    fn s3_c(&self) -> Option<f64> {
+        (self.args.dim == Dim::Three).then(|| self.cell.s_c())
+    }
+    /// 2 (a disc-shaped cell in a sheet) or 3 (a spherical cell).
+    #[getter]
+    fn dim(&self) -> usize {
+        self.args.dim.n()
     }
     /// `rho/rho0 (Rc)`.
     #[getter]
@@ -616,9 +664,10 @@ impl PyCell {
     fn amplitude(&self) -> Option<f64> {
         self.cell.amplitude
     }
-    /// The fields at the requested samples (a `CellFields` of 1-d arrays).
+    /// The fields at the requested samples (a `CellFields` of 1-d arrays; `SphereCellFields`
+    /// for a spherical cell).
     #[getter]
-    fn fields(&self, py: Python<'_>) -> Py<CellFields> {
+    fn fields(&self, py: Python<'_>) -> Py<PyAny> {
         self.fields.clone_ref(py)
     }
     /// The state at the cell boundary (a `CellPoint`).
@@ -634,24 +683,24 @@ impl PyCell {
 
     /// The fields at reference radii `R/Rc` (a number or an array, each in `[1, r_max]` of the
     /// solve: below `far_start/10` for the infinite sheet, up to `outer` for a disc), as a
-    /// `CellFields` of the radii's shape.
-    fn fields_at(&self, py: Python<'_>, radii: &Bound<'_, PyAny>) -> PyResult<CellFields> {
+    /// `CellFields` (or `SphereCellFields`) of the radii's shape.
+    fn fields_at(&self, py: Python<'_>, radii: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
         let b = broadcast(&[("radii", radii)])?;
         let col = &b.columns[0];
         let cell = &self.cell;
         let f = detached(py, || cell.fields_at(col))?;
-        CellFields::of(py, &b.shape, &f)
+        fields_record(py, self.args.dim, &b.shape, &f)
     }
 
     /// The keys (as `fibernet cell --json`), in order.
     fn keys(&self) -> Vec<&'static str> {
-        CELL_KEYS.to_vec()
+        cell_keys(self.args.dim).to_vec()
     }
 
     /// A plain `dict` as `fibernet cell --json` (the fields as a nested `dict` of arrays).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
-        for k in CELL_KEYS {
+        for k in cell_keys(self.args.dim) {
             if k == "fields" {
                 d.set_item(k, self.fields.bind(py).call_method0("to_dict")?)?;
             } else {
@@ -667,7 +716,8 @@ impl PyCell {
             "lambda_r_c" => float(py, self.lambda_r_c()),
             "lambda_phi_c" => float(py, self.lambda_phi_c()),
             "k_c" => float(py, self.k_c()),
-            "s_c" => float(py, self.s_c()),
+            "s_c" if self.args.dim == Dim::Two => float(py, self.s_c()),
+            "s3_c" if self.args.dim == Dim::Three => float(py, self.s_c()),
             "rho_c" => float(py, self.rho_c()),
             "fb_c" => float(py, self.fb_c()),
             "traction" => float(py, self.traction()),
@@ -701,6 +751,7 @@ impl PyCell {
             float(py, o.r_max),
             float(py, o.far_start),
             float(py, o.rtol),
+            self.args.dim.n().into_pyobject(py)?.into_any().unbind(),
         ];
         Ok((f, PyTuple::new(py, args)?))
     }

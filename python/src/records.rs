@@ -240,6 +240,46 @@ record_from! { Limits for fibernet::Limits {
 }}
 
 record_class! {
+    /// The closed-form limits of one law in three dimensions (`Model.limits(dim=3)`, as
+    /// `fibernet limits --dim 3`): 3D uniaxial small strain (the crossover cone `cos alpha0_c`
+    /// from its quintic), the spherical cell's far field (`n3` from its septic in the cone's
+    /// cosine) and the lock of 3D uniaxial stretch.
+    SphereLimits {
+        /// The law's buckling ratio `eta`.
+        eta,
+        /// The lock strain `eps*` (`None` without a lock).
+        eps_star,
+        /// Small-strain Poisson ratio `nu_c = c0^2/(1 - c0^2)` of 3D uniaxial stretch.
+        nu_c,
+        /// Half-angle of the small-strain crossover cone about the stretch axis, `acos c0`.
+        alpha0_c,
+        /// Small-strain modulus `E0_zz`.
+        e0_zz,
+        /// Small-strain buckled fraction `c0`.
+        fb_small,
+        /// Density slope `2 nu_c - 1`.
+        rho_slope,
+        /// Far-field exponent `n3` of the spherical cell, `|u| ~ R^-n3`.
+        n3,
+        /// Far-field cone half-angle about the radial direction, `tan^2 alpha0_far = n3`.
+        alpha0_far,
+        /// Far-field buckled fraction `1/sqrt(1 + n3)`.
+        fb_far,
+        /// `1/eps*` at the lock (`None` without a lock).
+        nu_lock,
+        /// Buckled fraction `1/(1 + eps*)` at the lock (`None` without a lock).
+        fb_lock,
+    }
+}
+
+record_from! { SphereLimits for fibernet::analytic::sphere_limits::SphereLimits {
+    eta: |l| l.eta, eps_star: |l| l.eps_star, nu_c: |l| l.nu_c, alpha0_c: |l| l.alpha0_c,
+    e0_zz: |l| l.e0_zz, fb_small: |l| l.fb_small, rho_slope: |l| l.rho_slope, n3: |l| l.n3,
+    alpha0_far: |l| l.alpha0_far, fb_far: |l| l.fb_far, nu_lock: |l| l.nu_lock,
+    fb_lock: |l| l.fb_lock,
+}}
+
+record_class! {
     /// The far-field invariant curve of the cell, `er = n eps + h eps^2` in the strains
     /// `ep = -eps`, `er` (so `u ~ -A R^-n` far out).
     FarFieldCurve {
@@ -366,6 +406,73 @@ impl CellFields {
             c_rr: a(&f.c_rr)?,
             c_pp: a(&f.c_pp)?,
             local_exponent: a(&f.local_exponent)?,
+        })
+    }
+}
+
+record_class! {
+    /// Fields of a spherical cell (`Model.cell(dim=3)`) at reference radii `R/Rc`, as the
+    /// `fields` of `fibernet cell --dim 3 --json`: the keys of `CellFields` with `s3 =
+    /// <P2(cos theta)>` about the radial axis in place of `s`; `lambda_phi` is the hoop stretch
+    /// of both tangential directions and `rho/rho0 = 1/(lambda_r lambda_phi^2)`.
+    SphereCellFields {
+        /// Reference radius `R/Rc`.
+        r,
+        /// Displacement `u_r/Rc`.
+        u,
+        /// Radial stretch.
+        lambda_r,
+        /// Hoop stretch (both tangential directions).
+        lambda_phi,
+        /// Anisotropy `k`.
+        k,
+        /// Order parameter `S3`.
+        s3,
+        /// Density ratio `rho/rho0`.
+        rho,
+        /// `rho/rho0 - 1`, without cancellation.
+        rho_excess,
+        /// Buckled fraction.
+        fb,
+        /// Half-angle of the crossover cone.
+        alpha0,
+        /// Radial stress.
+        sigma_rr,
+        /// Hoop stress.
+        sigma_pp,
+        /// Radial tangent modulus.
+        c_rr,
+        /// Hoop tangent modulus.
+        c_pp,
+        /// `-d ln|u| / d ln R`.
+        local_exponent,
+    }
+}
+
+impl SphereCellFields {
+    /// As [`CellFields::of`].
+    pub fn of(
+        py: Python<'_>,
+        shape: &Option<Vec<usize>>,
+        f: &fibernet::CellFields,
+    ) -> PyResult<Self> {
+        let c = CellFields::of(py, shape, f)?;
+        Ok(Self {
+            r: c.r,
+            u: c.u,
+            lambda_r: c.lambda_r,
+            lambda_phi: c.lambda_phi,
+            k: c.k,
+            s3: c.s,
+            rho: c.rho,
+            rho_excess: c.rho_excess,
+            fb: c.fb,
+            alpha0: c.alpha0,
+            sigma_rr: c.sigma_rr,
+            sigma_pp: c.sigma_pp,
+            c_rr: c.c_rr,
+            c_pp: c.c_pp,
+            local_exponent: c.local_exponent,
         })
     }
 }

@@ -16,12 +16,18 @@ def collagen():
     return fibernet.SaenopyLaw(1645, 0.0008, 0.0075, 0.033)
 
 
+def flatten(xs):
+    """A nested JSON list's numbers (and nulls), in order."""
+    if isinstance(xs, list):
+        return [y for x in xs for y in flatten(x)]
+    return [xs]
+
+
 def assert_same_nested(ref, got):
     got = np.asarray(got)
-    ref = np.asarray(ref, dtype=np.float64)
-    assert ref.shape == got.shape
-    for r, g in zip(ref.ravel(), got.ravel()):
-        assert same(float(r), float(g)), (r, g)
+    assert np.asarray(ref, dtype=np.float64).shape == got.shape
+    for r, g in zip(flatten(ref), got.ravel()):
+        assert same(r, float(g)), (r, g)
 
 
 def assert_same_state(ref, got):
@@ -183,3 +189,47 @@ def test_refusals():
     with pytest.raises(fibernet.FiberError) as e:
         saen.network_uniaxial(net, max_stretch=1.01, steps=1)
     assert str(e.value) == message
+
+
+@pytest.mark.parametrize(
+    "flags,law",
+    [
+        (["--eta", "0.05", "--eps-star", "0.3"], lambda: fibernet.PaperLaw(0.05, 0.3)),
+        (["--eta", "0.5"], lambda: fibernet.PaperLaw(0.5)),
+        (["--law", "linear"], lambda: fibernet.LinearLaw()),
+        (SAENOPY, collagen),
+    ],
+)
+def test_limits_3d_equals_the_cli(flags, law):
+    ref = cli_json("limits", "--dim", "3", *flags)
+    got = fibernet.Model(law()).limits(dim=3)
+    assert isinstance(got, fibernet.SphereLimits)
+    assert_same_record(ref, got)
+    for key in set(got.keys()) - set(ref):
+        assert getattr(got, key) is None, key
+
+
+@pytest.mark.parametrize(
+    "flags,kwargs",
+    [
+        (["--contraction", "0.3"], {"contraction": 0.3}),
+        (["--contraction", "0.2", "--outer", "10"], {"contraction": 0.2, "outer": 10.0}),
+        (["--traction", "0.05"], {"traction": 0.05}),
+    ],
+)
+def test_spherical_cell_equals_the_cli(flags, kwargs):
+    ref = cli_json("cell", "--dim", "3", "--eta", "0.05", "--eps-star", "0.3", *flags)
+    cell = fibernet.Model(fibernet.PaperLaw(0.05, 0.3)).cell(dim=3, **kwargs)
+    assert cell.dim == 3 and cell.keys() == list(ref)
+    for key, value in ref.items():
+        if key == "fields":
+            assert list(value) == cell.fields.keys()
+            for f, column in value.items():
+                assert_same_nested(column, getattr(cell.fields, f))
+        else:
+            assert same(value, cell[key]), key
+    assert cell.s3_c == cell.s_c == cell["s3_c"]
+    again = pickle.loads(pickle.dumps(cell))
+    assert again.dim == 3 and again.traction == cell.traction
+    at = cell.fields_at([1.5, 2.0])
+    assert isinstance(at, fibernet.SphereCellFields) and at.s3.shape == (2,)
