@@ -26,7 +26,10 @@ use crate::kernel::general::{
 use crate::kernel::stress::{Stress, stress};
 use crate::kinematics::Deformation;
 use crate::law::{FiberLaw, Law, check_law};
-use crate::network::{Network, NetworkSweep, NetworkUniaxialOptions, network_uniaxial};
+use crate::network::{
+    Ensemble, GenerateOptions, Network, NetworkCell, NetworkCellOptions, NetworkSweep,
+    NetworkUniaxialOptions, cell_ensemble, network_cell, network_uniaxial, uniaxial_ensemble,
+};
 use crate::problems::cell::{CellFields, CellSolution, solve_cell, traction_curve};
 use crate::problems::uniaxial::{UniaxialPoint, solve_uniaxial, sweep_uniaxial_with_progress};
 use crate::problems::uniaxial_sphere::{solve_uniaxial_sphere, sweep_uniaxial_sphere};
@@ -366,6 +369,78 @@ impl<L: FiberLaw + Clone> Model<L> {
             ..*opts
         };
         network_uniaxial(net, &self.law, &opts, progress)
+    }
+
+    /// The contracting cell in the annulus network `net` (groups `inner`, `outer`) with this
+    /// model's law, beside the continuum disc of this model's kernel (`opts.kernel` is
+    /// overridden); `progress(done, total)` after each load step.
+    ///
+    /// ```
+    /// use fibernet::network::{GenerateOptions, Geometry, NetworkCellOptions, generate};
+    /// use fibernet::{Model, PaperLaw};
+    /// let net = generate(&GenerateOptions::new(Geometry::Annulus { inner: 2.0, outer: 12.0 }, 12.0, 1))?;
+    /// let model = Model::new(PaperLaw::new(0.05, 0.3)?)?;
+    /// let mut opts = NetworkCellOptions::new(0.1, 2);
+    /// opts.bins = 4;
+    /// let cell = model.network_cell(&net, &opts, |_, _| {})?;
+    /// assert!(cell.profile.u[0] > cell.profile.u[3]);
+    /// # Ok::<(), fibernet::FiberError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`crate::network::network_cell`].
+    pub fn network_cell(
+        &self,
+        net: &Network,
+        opts: &NetworkCellOptions,
+        progress: impl FnMut(usize, usize),
+    ) -> Result<NetworkCell, FiberError> {
+        let opts = NetworkCellOptions {
+            kernel: self.kernel,
+            ..*opts
+        };
+        network_cell(net, &self.law, &opts, progress)
+    }
+}
+
+impl<L: FiberLaw + Clone + Sync> Model<L> {
+    /// [`Model::network_uniaxial`] over networks generated from `generation` with each of
+    /// `seeds`, in parallel across seeds (rayon's current pool); per-seed results and their
+    /// mean and standard error; `progress(seeds done, seeds)`.
+    ///
+    /// # Errors
+    /// As [`crate::network::uniaxial_ensemble`].
+    pub fn network_uniaxial_ensemble(
+        &self,
+        generation: &GenerateOptions,
+        seeds: &[u64],
+        opts: &NetworkUniaxialOptions,
+        progress: impl Fn(usize, usize) + Sync,
+    ) -> Result<Ensemble<NetworkSweep>, FiberError> {
+        let opts = NetworkUniaxialOptions {
+            kernel: self.kernel,
+            ..*opts
+        };
+        uniaxial_ensemble(generation, seeds, &self.law, &opts, progress)
+    }
+
+    /// [`Model::network_cell`] over networks generated from `generation` with each of `seeds`,
+    /// in parallel across seeds; per-seed results and their mean and standard error.
+    ///
+    /// # Errors
+    /// As [`crate::network::cell_ensemble`].
+    pub fn network_cell_ensemble(
+        &self,
+        generation: &GenerateOptions,
+        seeds: &[u64],
+        opts: &NetworkCellOptions,
+        progress: impl Fn(usize, usize) + Sync,
+    ) -> Result<Ensemble<NetworkCell>, FiberError> {
+        let opts = NetworkCellOptions {
+            kernel: self.kernel,
+            ..*opts
+        };
+        cell_ensemble(generation, seeds, &self.law, &opts, progress)
     }
 }
 

@@ -1,12 +1,13 @@
-//! `fibernet network generate | uniaxial` (INTERFACE.md, "fibernet network"): thin parsing and
+//! `fibernet network generate | uniaxial | cell` (docs/NETWORK.md): thin parsing and
 //! formatting around `fibernet::network`.
 
 use super::output::{self, Format};
 use super::{LawArgs, UserError, parse_positive, parse_unit_open};
 use clap::{Args, Subcommand, ValueEnum};
 use fibernet::network::{
-    GenerateOptions, Geometry, Network, NetworkUniaxialOptions, ensemble_summary, generate,
-    network_stats, network_uniaxial, read_network, to_svg, to_vtk, write_network,
+    GenerateOptions, Geometry, Network, NetworkCell, NetworkCellOptions, NetworkUniaxialOptions,
+    SQUEEZED_STRAIN, cell_ensemble, generate, network_cell, network_stats, network_uniaxial,
+    read_network, to_svg, to_vtk, uniaxial_ensemble, write_network,
 };
 use fibernet::problems::uniaxial::Stretch;
 use serde_json::{Map, Value, json};
@@ -30,6 +31,60 @@ pub(super) enum NetworkCommand {
     },
     /// Uniaxial stretch of a network (read or generated), beside the affine model.
     Uniaxial(UniaxialNetArgs),
+    /// The contracting cell in an annulus network (read or generated), beside the continuum disc.
+    Cell(CellNetArgs),
+}
+
+/// The annulus of `network cell`.
+#[derive(Args, Debug, Clone)]
+pub(super) struct AnnulusArgs {
+    /// Annulus inner radius Rc (the cell), in mean fiber lengths.
+    #[arg(long, default_value_t = 2.0)]
+    inner: f64,
+    /// Annulus outer radius, in mean fiber lengths (>= inner + 4; default 55 Rc).
+    #[arg(long = "outer", default_value_t = 110.0)]
+    outer_radius: f64,
+    /// Target mean connectivity, in [5, 20].
+    #[arg(long, default_value_t = 12.0)]
+    z: f64,
+    /// Seed of the generator (ChaCha8); an ensemble uses seed, seed + 1, ...
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+}
+
+#[derive(Args, Debug)]
+pub(super) struct CellNetArgs {
+    #[command(flatten)]
+    law: LawArgs,
+    /// Cell contraction uc in (0, 1): the inner rim's nodes go to (1 - uc) X.
+    #[arg(long, value_parser = parse_unit_open, allow_negative_numbers = true)]
+    contraction: f64,
+    /// Read the network from this file (groups "inner" and "outer"); else generate one.
+    #[arg(long)]
+    network: Option<PathBuf>,
+    #[command(flatten)]
+    annulus: AnnulusArgs,
+    /// Annular bins of the profiles (log-spaced in R between the rims).
+    #[arg(long, default_value_t = 12, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    bins: u32,
+    /// Load steps.
+    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    steps: u32,
+    /// Ensemble over this many seeds (seed, seed + 1, ...), run in parallel: every value as
+    /// {mean, sem}, the runs under "per_seed".
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    seeds: u32,
+    /// Threads of the ensemble (default: one per core).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    threads: Option<u32>,
+    #[command(flatten)]
+    export: ExportArgs,
+    /// Output format (table and CSV: the profile beside the continuum).
+    #[arg(long, value_enum)]
+    format: Option<Format>,
+    /// Print one JSON document (same as --format json).
+    #[arg(long, conflicts_with = "format")]
+    json: bool,
 }
 
 /// Files for other programs: the network with per-fiber strain, tension and buckled flag.
@@ -137,9 +192,13 @@ pub(super) struct UniaxialNetArgs {
     /// Load steps.
     #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     steps: u32,
-    /// Ensemble over this many seeds (seed, seed + 1, ...): every value as {mean, sem}.
+    /// Ensemble over this many seeds (seed, seed + 1, ...), run in parallel: every value as
+    /// {mean, sem}, the runs under "per_seed".
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=10_000))]
     seeds: u32,
+    /// Threads of the ensemble (default: one per core).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    threads: Option<u32>,
     /// Bins of the orientation histogram.
     #[arg(long, default_value_t = 18, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     bins: u32,
@@ -180,6 +239,7 @@ pub(super) fn run(cmd: NetworkCommand, out: &mut String) -> Result<(), UserError
             Ok(())
         }
         NetworkCommand::Uniaxial(args) => uniaxial(args, out),
+        NetworkCommand::Cell(args) => cell(args, out),
     }
 }
 
@@ -265,61 +325,71 @@ fn uniaxial(args: UniaxialNetArgs, out: &mut String) -> Result<(), UserError> {
     opts.positions = args.positions.is_some() || args.export.any();
     opts.kernel = args.law.kernel();
     let show = std::io::IsTerminal::is_terminal(&std::io::stderr());
-    let mut runs: Vec<Value> = Vec::new();
     let mut head = Map::new();
-    for s in 0..args.seeds as u64 {
+    let (steps, per_seed) = if args.seeds == 1 {
         let net: Network = match &args.network {
             Some(path) => read_network(path)?,
-            None => generate(&args.gen_args.options(args.gen_args.seed + s))?,
+            None => generate(&args.gen_args.options(args.gen_args.seed))?,
         };
-        let seeds = args.seeds;
         let sweep = network_uniaxial(&net, &law, &opts, |done, total| {
             if show {
-                eprint!(
-                    "\rnetwork uniaxial: seed {}/{seeds}, step {done}/{total}",
-                    s + 1
-                );
-                if done == total && s + 1 == seeds as u64 {
+                eprint!("\rnetwork uniaxial: step {done}/{total}");
+                if done == total {
                     eprintln!();
                 }
             }
         })?;
-        if let (Some(path), Some(last)) = (&args.positions, sweep.steps.last())
-            && s == 0
-        {
-            let pos = last.positions.clone().unwrap_or_default();
-            let doc = json!({"stretch": last.stretch, "positions": pos});
-            std::fs::write(path, output::json(&doc)).map_err(|e| {
-                UserError(format!("--positions: cannot write {}: {e}", path.display()))
-            })?;
-        }
-        if let (Some(last), 0) = (sweep.steps.last(), s)
+        if let Some(last) = sweep.steps.last()
             && let Some(pos) = &last.positions
         {
+            if let Some(path) = &args.positions {
+                let doc = json!({"stretch": last.stretch, "positions": pos});
+                std::fs::write(path, output::json(&doc)).map_err(|e| {
+                    UserError(format!("--positions: cannot write {}: {e}", path.display()))
+                })?;
+            }
             let title = format!("fibernet network uniaxial, lz = {}", last.stretch);
             args.export.write(&net, &law, pos, &title)?;
         }
-        if s == 0 {
-            head.insert("grip_distance".into(), json!(sweep.grip_distance));
-            head.insert("width".into(), json!(sweep.width));
-            head.insert("rho0".into(), json!(sweep.rho0));
-            head.insert("removed_nodes".into(), json!(sweep.removed_nodes));
-        }
-        runs.push(serde_json::to_value(&sweep.steps).map_err(|e| UserError(e.to_string()))?);
-    }
-    let steps = if runs.len() == 1 {
-        runs.pop().unwrap_or(Value::Null)
+        head.insert("grip_distance".into(), json!(sweep.grip_distance));
+        head.insert("width".into(), json!(sweep.width));
+        head.insert("rho0".into(), json!(sweep.rho0));
+        head.insert("removed_nodes".into(), json!(sweep.removed_nodes));
+        let steps = serde_json::to_value(&sweep.steps).map_err(|e| UserError(e.to_string()))?;
+        (steps, None)
     } else {
-        ensemble_summary(&runs)
+        if args.positions.is_some() || args.export.any() {
+            return Err(UserError(
+                "--positions, --vtk and --svg are for one network (--seeds 1)".into(),
+            ));
+        }
+        let seeds: Vec<u64> = (0..args.seeds as u64)
+            .map(|s| args.gen_args.seed + s)
+            .collect();
+        let gen_opts = args.gen_args.options(args.gen_args.seed);
+        let ens = in_pool(args.threads, || {
+            uniaxial_ensemble(&gen_opts, &seeds, &law, &opts, |done, total| {
+                seed_progress("network uniaxial", show, done, total)
+            })
+        })??;
+        let steps = ens.summary.get("steps").cloned().unwrap_or(Value::Null);
+        let runs: Vec<Value> = ens
+            .runs
+            .iter()
+            .zip(&ens.seeds)
+            .map(|(r, s)| json!({"seed": s, "steps": r.steps}))
+            .collect();
+        (steps, Some(runs))
     };
     match format {
         Format::Json => {
             let mut doc = Map::new();
             doc.insert("steps".into(), steps);
-            if args.seeds == 1 {
-                doc.extend(head);
-            } else {
+            if let Some(runs) = per_seed {
                 doc.insert("seeds".into(), json!(args.seeds));
+                doc.insert("per_seed".into(), Value::Array(runs));
+            } else {
+                doc.extend(head);
             }
             out.push_str(&output::json(&Value::Object(doc)));
         }
@@ -329,6 +399,190 @@ fn uniaxial(args: UniaxialNetArgs, out: &mut String) -> Result<(), UserError> {
                 .map(|a| a.iter().map(flatten).collect())
                 .unwrap_or_default();
             out.push_str(&output::rows(&rows, f, table_key));
+        }
+    }
+    Ok(())
+}
+
+/// Runs `f` in a rayon pool of `threads` threads (`None`: the global pool, one per core).
+fn in_pool<T: Send>(threads: Option<u32>, f: impl FnOnce() -> T + Send) -> Result<T, UserError> {
+    match threads {
+        None => Ok(f()),
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n as usize)
+            .build()
+            .map(|pool| pool.install(f))
+            .map_err(|e| UserError(format!("--threads: {e}"))),
+    }
+}
+
+/// Seeds done, on a terminal.
+fn seed_progress(what: &str, show: bool, done: usize, total: usize) {
+    if show {
+        eprint!("\r{what}: seed {done}/{total} done");
+        if done == total {
+            eprintln!();
+        }
+    }
+}
+
+/// The columns of the cell table (the continuum's beside the network's).
+fn cell_table_key(k: &str) -> bool {
+    matches!(
+        k,
+        "r" | "u"
+            | "continuum_u"
+            | "k"
+            | "continuum_k"
+            | "s"
+            | "continuum_s"
+            | "rho"
+            | "continuum_rho"
+            | "fb"
+            | "continuum_fb"
+            | "gamma"
+            | "nodes"
+    ) || k.ends_with("_sem") && !k.starts_with("continuum") && !k.starts_with("nodes")
+}
+
+/// Rows of a profile's columns, the continuum's as `continuum_*`, ensemble values as the mean
+/// and `*_sem`.
+fn profile_rows(profile: &Value, continuum: &Value) -> Vec<Map<String, Value>> {
+    let mut cols = Map::new();
+    for (prefix, p) in [("", profile), ("continuum_", continuum)] {
+        if let Value::Object(o) = p {
+            for (k, v) in o {
+                let Some(a) = v.as_array() else { continue };
+                let mean: Vec<Value> = a
+                    .iter()
+                    .map(|x| x.get("mean").cloned().unwrap_or_else(|| x.clone()))
+                    .collect();
+                cols.insert(format!("{prefix}{k}"), Value::Array(mean));
+                if a.iter().any(|x| x.get("sem").is_some()) {
+                    let sem: Vec<Value> = a
+                        .iter()
+                        .map(|x| x.get("sem").cloned().unwrap_or(Value::Null))
+                        .collect();
+                    cols.insert(format!("{prefix}{k}_sem"), Value::Array(sem));
+                }
+            }
+        }
+    }
+    output::columns_to_rows(&cols)
+}
+
+/// A warning on stderr for the fibers squeezed below SQUEEZED_STRAIN.
+fn warn_squeezed(run: &NetworkCell, seed: Option<u64>) {
+    for (k, st) in run.steps.iter().enumerate() {
+        if st.squeezed > 0 {
+            let of = seed.map_or(String::new(), |s| format!(" (seed {s})"));
+            eprintln!(
+                "warning: {} fibers squeezed below strain {SQUEEZED_STRAIN} at load step {}{of} (smallest strain {:.4}); their T/l term is large, see \"squeezed\" in the steps",
+                st.squeezed,
+                k + 1,
+                st.min_strain
+            );
+        }
+    }
+}
+
+fn cell(args: CellNetArgs, out: &mut String) -> Result<(), UserError> {
+    let law = args.law.law()?;
+    let format = if args.json {
+        Format::Json
+    } else {
+        args.format.unwrap_or(Format::Table)
+    };
+    if args.network.is_some() && args.seeds > 1 {
+        return Err(UserError(
+            "--seeds must be 1 with --network (an ensemble is generated)".into(),
+        ));
+    }
+    let mut opts = NetworkCellOptions::new(args.contraction, args.steps as usize);
+    opts.bins = args.bins as usize;
+    opts.kernel = args.law.kernel();
+    opts.positions = args.export.any();
+    let a = &args.annulus;
+    let gen_opts = GenerateOptions::new(
+        Geometry::Annulus {
+            inner: a.inner,
+            outer: a.outer_radius,
+        },
+        a.z,
+        a.seed,
+    );
+    if args.network.is_none() {
+        opts.radius = Some(a.inner);
+    }
+    let show = std::io::IsTerminal::is_terminal(&std::io::stderr());
+    let mut doc = Map::new();
+    if args.seeds == 1 {
+        let net: Network = match &args.network {
+            Some(path) => read_network(path)?,
+            None => generate(&gen_opts)?,
+        };
+        let run = network_cell(&net, &law, &opts, |done, total| {
+            if show {
+                eprint!("\rnetwork cell: step {done}/{total}");
+                if done == total {
+                    eprintln!();
+                }
+            }
+        })?;
+        warn_squeezed(&run, None);
+        if let Some(pos) = run.steps.last().and_then(|s| s.positions.as_ref()) {
+            let title = format!("fibernet network cell, uc = {}", args.contraction);
+            args.export.write(&net, &law, pos, &title)?;
+        }
+        let v = serde_json::to_value(&run).map_err(|e| UserError(e.to_string()))?;
+        if let Value::Object(o) = v {
+            doc = o;
+        }
+    } else {
+        if args.export.any() {
+            return Err(UserError(
+                "--vtk and --svg are for one network (--seeds 1)".into(),
+            ));
+        }
+        let seeds: Vec<u64> = (0..args.seeds as u64).map(|s| a.seed + s).collect();
+        let ens = in_pool(args.threads, || {
+            cell_ensemble(&gen_opts, &seeds, &law, &opts, |done, total| {
+                seed_progress("network cell", show, done, total)
+            })
+        })??;
+        for (run, s) in ens.runs.iter().zip(&ens.seeds) {
+            warn_squeezed(run, Some(*s));
+        }
+        if let Value::Object(o) = &ens.summary {
+            for key in ["profile", "continuum", "steps"] {
+                if let Some(v) = o.get(key) {
+                    doc.insert(key.into(), v.clone());
+                }
+            }
+        }
+        doc.insert("seeds".into(), json!(args.seeds));
+        let runs: Vec<Value> = ens
+            .runs
+            .iter()
+            .zip(&ens.seeds)
+            .map(|(r, s)| {
+                let mut v = serde_json::to_value(r).unwrap_or(Value::Null);
+                if let Value::Object(o) = &mut v {
+                    o.insert("seed".into(), json!(s));
+                }
+                v
+            })
+            .collect();
+        doc.insert("per_seed".into(), Value::Array(runs));
+    }
+    match format {
+        Format::Json => out.push_str(&output::json(&Value::Object(doc))),
+        f => {
+            let rows = profile_rows(
+                doc.get("profile").unwrap_or(&Value::Null),
+                doc.get("continuum").unwrap_or(&Value::Null),
+            );
+            out.push_str(&output::rows(&rows, f, cell_table_key));
         }
     }
     Ok(())

@@ -10,8 +10,10 @@
 //!   cap below the lock, mechanisms counted;
 //! * `uniaxial`: uniaxial stretch with load stepping and the observables
 //!   ([`network_uniaxial`]);
+//! * `cell`: the contracting cell in an annulus network, radial profiles beside the continuum
+//!   disc ([`network_cell`]);
 //! * `affine`: the affine model of a discrete set of directions, the virial stress of a network;
-//! * `ensemble`: mean and standard error over seeds;
+//! * `ensemble`: runs over seeds in parallel (rayon), mean and standard error;
 //! * `export`: legacy VTK and SVG of a (deformed) network ([`to_vtk`], [`to_svg`]).
 //!
 //! ```
@@ -28,6 +30,7 @@
 //! ```
 
 pub mod affine;
+pub mod cell;
 pub mod ensemble;
 pub mod export;
 pub mod file;
@@ -39,7 +42,10 @@ pub mod uniaxial;
 
 pub use crate::error::FiberError;
 pub use affine::{discrete_uniaxial_lateral, fiber_directions, virial_stress};
-pub use ensemble::ensemble_summary;
+pub use cell::{
+    CellProfile, NetworkCell, NetworkCellOptions, NetworkCellStep, SQUEEZED_STRAIN, network_cell,
+};
+pub use ensemble::{Ensemble, cell_ensemble, ensemble_summary, run_seeds, uniaxial_ensemble};
 pub use export::{FiberStates, fiber_states, to_svg, to_vtk};
 pub use file::{FORMAT, network_from_json, network_to_json, read_network, write_network};
 pub use generate::{

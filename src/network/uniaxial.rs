@@ -8,6 +8,7 @@ use super::solver::{NewtonReport, SolverOptions, minimize_reusing};
 use super::system::{Constraints, System};
 use crate::error::FiberError;
 use crate::kernel::Kernel;
+use crate::kinematics::order_parameter;
 use crate::law::FiberLaw;
 use crate::problems::uniaxial::{Stretch, solve_uniaxial};
 use serde::Serialize;
@@ -108,6 +109,14 @@ pub struct NetworkStep {
     pub energy: f64,
     /// Non-affinity `<|u - u_aff|^2>/(l^2 |F - I|^2)` over the region's nodes.
     pub gamma: f64,
+    /// Total variation distance `(1/2) sum_b |p_b - P_b| w` between the observed orientation
+    /// histogram and the bin averages of the affine `P(alpha | k)` at the network's own `k`
+    /// (`0`: the same distribution; `1`: disjoint). The histogram's counting noise alone gives
+    /// about `sqrt(bins/(2 pi N))` for `N` fibers (docs/NETWORK.md, diagnostics).
+    pub hist_distance: f64,
+    /// `S - (k - 1)/(k + 1)`: the observed order against the affine order at the network's own
+    /// `k` (zero for an affine deformation of an isotropic network, up to sampling).
+    pub s_gap: f64,
     /// Newton and chord iterations (summed over the step's sub-steps).
     pub iterations: usize,
     /// Cholesky factorizations of the Hessian (summed over the sub-steps; the final stability
@@ -179,71 +188,8 @@ fn setup(net: &Network) -> Result<Setup, FiberError> {
         }
         role[i] = 2;
     }
-    // Keep the components touching a grip, then prune dangling free nodes.
-    let (label, count) = net.components();
-    let mut grip_comp = vec![false; count];
-    for i in 0..n {
-        if role[i] != 0 {
-            grip_comp[label[i]] = true;
-        }
-    }
-    let mut alive: Vec<bool> = (0..n).map(|i| grip_comp[label[i]]).collect();
-    loop {
-        let mut deg = vec![0usize; n];
-        for &[i, j] in net.fibers() {
-            if alive[i] && alive[j] {
-                deg[i] += 1;
-                deg[j] += 1;
-            }
-        }
-        let mut changed = false;
-        for i in 0..n {
-            if alive[i] && role[i] == 0 && deg[i] <= 1 {
-                alive[i] = false;
-                changed = true;
-            }
-        }
-        if !changed {
-            break;
-        }
-    }
-    // Number the kept nodes along a Z-order (Morton) curve of their positions and sort the
-    // fibers by their first node: the Hessian assembly then writes to nearby memory
-    // (docs/NETWORK.md §4), whatever order a file lists its nodes in.
-    let mut original: Vec<usize> = (0..n).filter(|&i| alive[i]).collect();
-    let (lo, _) = net.bounding_box();
-    let key = |i: usize| {
-        let p = net.nodes()[i];
-        super::system::morton((p[0] - lo[0]).max(0.0), (p[1] - lo[1]).max(0.0))
-    };
-    original.sort_by_cached_key(|&i| (key(i), i));
-    let mut index = vec![usize::MAX; n];
-    for (k, &i) in original.iter().enumerate() {
-        index[i] = k;
-    }
-    let nodes: Vec<[f64; 2]> = original.iter().map(|&i| net.nodes()[i]).collect();
-    let mut fibers = Vec::new();
-    let mut rest = Vec::new();
-    let mut kept: Vec<([usize; 2], f64)> = net
-        .fibers()
-        .iter()
-        .zip(net.rest_lengths())
-        .filter(|&(&[i, j], _)| alive[i] && alive[j])
-        .map(|(&[i, j], &l0)| ([index[i], index[j]], l0))
-        .collect();
-    kept.sort_by_key(|&([i, j], _)| (i.min(j), i.max(j)));
-    for ([i, j], l0) in kept {
-        fibers.push([i, j]);
-        rest.push(l0);
-    }
-    let remap = |g: &[usize]| -> Vec<usize> {
-        g.iter().filter(|&&i| alive[i]).map(|&i| index[i]).collect()
-    };
-    let (bottom, top) = (remap(bottom), remap(top));
-    let mut groups = std::collections::BTreeMap::new();
-    groups.insert("bottom".to_string(), bottom.clone());
-    groups.insert("top".to_string(), top.clone());
-    let sub = Network::new(nodes, fibers, Some(rest), groups)?;
+    let (sub, original) = solve_subnetwork(net, &role, &["bottom", "top"])?;
+    let (bottom, top) = (sub.group("bottom")?.to_vec(), sub.group("top")?.to_vec());
     let mean_y = |g: &[usize]| g.iter().map(|&i| sub.nodes()[i][1]).sum::<f64>() / g.len() as f64;
     let (yb, yt) = (mean_y(&bottom), mean_y(&top));
     let h = yt - yb;
@@ -304,6 +250,86 @@ fn setup(net: &Network) -> Result<Setup, FiberError> {
     })
 }
 
+/// The part of `net` a solve works on, given each node's role (`0` free, else held by a grip):
+/// the components that touch a grip, with dangling free nodes (degree <= 1, removed
+/// repeatedly) left out; numbered along a Z-order (Morton) curve of the positions with the
+/// fibers sorted by node (the Hessian assembly then writes to nearby memory, docs/NETWORK.md
+/// §4, whatever order a file lists its nodes in). The groups `names` are carried over. Returns
+/// the sub-network and the index in `net` of each of its nodes.
+pub(super) fn solve_subnetwork(
+    net: &Network,
+    role: &[u8],
+    names: &[&str],
+) -> Result<(Network, Vec<usize>), FiberError> {
+    let n = net.nodes().len();
+    // Keep the components touching a grip, then prune dangling free nodes.
+    let (label, count) = net.components();
+    let mut grip_comp = vec![false; count];
+    for i in 0..n {
+        if role[i] != 0 {
+            grip_comp[label[i]] = true;
+        }
+    }
+    let mut alive: Vec<bool> = (0..n).map(|i| grip_comp[label[i]]).collect();
+    loop {
+        let mut deg = vec![0usize; n];
+        for &[i, j] in net.fibers() {
+            if alive[i] && alive[j] {
+                deg[i] += 1;
+                deg[j] += 1;
+            }
+        }
+        let mut changed = false;
+        for i in 0..n {
+            if alive[i] && role[i] == 0 && deg[i] <= 1 {
+                alive[i] = false;
+                changed = true;
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    // Number the kept nodes along a Z-order (Morton) curve of their positions and sort the
+    // fibers by their first node: the Hessian assembly then writes to nearby memory
+    // (docs/NETWORK.md §4), whatever order a file lists its nodes in.
+    let mut original: Vec<usize> = (0..n).filter(|&i| alive[i]).collect();
+    let (lo, _) = net.bounding_box();
+    let key = |i: usize| {
+        let p = net.nodes()[i];
+        super::system::morton((p[0] - lo[0]).max(0.0), (p[1] - lo[1]).max(0.0))
+    };
+    original.sort_by_cached_key(|&i| (key(i), i));
+    let mut index = vec![usize::MAX; n];
+    for (k, &i) in original.iter().enumerate() {
+        index[i] = k;
+    }
+    let nodes: Vec<[f64; 2]> = original.iter().map(|&i| net.nodes()[i]).collect();
+    let mut fibers = Vec::new();
+    let mut rest = Vec::new();
+    let mut kept: Vec<([usize; 2], f64)> = net
+        .fibers()
+        .iter()
+        .zip(net.rest_lengths())
+        .filter(|&(&[i, j], _)| alive[i] && alive[j])
+        .map(|(&[i, j], &l0)| ([index[i], index[j]], l0))
+        .collect();
+    kept.sort_by_key(|&([i, j], _)| (i.min(j), i.max(j)));
+    for ([i, j], l0) in kept {
+        fibers.push([i, j]);
+        rest.push(l0);
+    }
+    let remap = |g: &[usize]| -> Vec<usize> {
+        g.iter().filter(|&&i| alive[i]).map(|&i| index[i]).collect()
+    };
+    let mut groups = std::collections::BTreeMap::new();
+    for name in names {
+        groups.insert(name.to_string(), remap(net.group(name)?));
+    }
+    let sub = Network::new(nodes, fibers, Some(rest), groups)?;
+    Ok((sub, original))
+}
+
 /// Least-squares affine fit `x = F X + c` over `nodes`: `(F, c)`.
 pub fn affine_fit(
     reference: &[[f64; 2]],
@@ -349,7 +375,7 @@ pub fn affine_fit(
 
 /// Bin averages of `P(at | k)` over `bins` equal bins of `(-pi/2, pi/2]`, from its
 /// cumulative `atan2(k sin at, cos at)/pi`.
-fn density_bins(k: f64, bins: usize) -> Vec<f64> {
+pub(super) fn density_bins(k: f64, bins: usize) -> Vec<f64> {
     let w = PI / bins as f64;
     let cdf = |a: f64| (k * a.sin()).atan2(a.cos()) / PI;
     (0..bins)
@@ -430,6 +456,14 @@ fn observe<L: FiberLaw>(
         p_network_k: density_bins(k, bins),
         p_affine: density_bins(affine.k, bins),
     };
+    let hist_distance = 0.5
+        * histogram
+            .density
+            .iter()
+            .zip(&histogram.p_network_k)
+            .map(|(d, p)| (d - p).abs() * w)
+            .sum::<f64>();
+    let s_obs = cos2 / nf;
     let step = NetworkStep {
         stretch: lz,
         reduced: law.lock_strain().map(|es| (lz - 1.0) / es),
@@ -437,12 +471,14 @@ fn observe<L: FiberLaw>(
         lambda_z,
         k,
         nu: (1.0 - lambda_x) / (lz - 1.0),
-        s: cos2 / nf,
+        s: s_obs,
         rho: 1.0 / det,
         fb: buckled as f64 / nf,
         grip_force,
         energy,
         gamma,
+        hist_distance,
+        s_gap: s_obs - order_parameter(k),
         iterations: 0,
         factorizations: 0,
         residual: 0.0,
@@ -460,7 +496,7 @@ fn observe<L: FiberLaw>(
 type AffineMap = ([[f64; 2]; 2], [f64; 2]);
 
 /// Is every fiber below its lock (with a margin) at `x`?
-fn admissible<L: FiberLaw>(net: &Network, law: &L, x: &[[f64; 2]]) -> bool {
+pub(super) fn admissible<L: FiberLaw>(net: &Network, law: &L, x: &[[f64; 2]]) -> bool {
     let Some(es) = law.lock_strain() else {
         return true;
     };
