@@ -328,7 +328,7 @@ fn circle_centre(pts: &[[f64; 2]]) -> [f64; 2] {
     }
     // With sum u = sum v = 0 the F equation decouples: [suu suv; suv svv] [D; E] = -[suz; svz].
     let det = suu * svv - suv * suv;
-    if !(det.abs() > 0.0) {
+    if det == 0.0 || det.is_nan() {
         return g;
     }
     let d = -(svv * suz - suv * svz) / det;
@@ -384,10 +384,8 @@ impl CellProfile {
         fit: &RadialFit,
         rc: f64,
         l: f64,
-        s: f64,
-        fb: f64,
-        nodes: usize,
-        fibers: usize,
+        (s, fb): (f64, f64),
+        (nodes, fibers): (usize, usize),
     ) {
         let (lr, lp) = (1.0 + fit.er, 1.0 + fit.ep);
         let strain2 = fit.er * fit.er + fit.ep * fit.ep;
@@ -451,10 +449,8 @@ fn network_profile(s: &Setup, x: &[[f64; 2]], rc: f64) -> CellProfile {
             &fit,
             rc,
             s.mean_length,
-            cos2 / nf,
-            buckled as f64 / nf,
-            nodes.len(),
-            fibers.len(),
+            (cos2 / nf, buckled as f64 / nf),
+            (nodes.len(), fibers.len()),
         );
     }
     out
@@ -556,10 +552,8 @@ fn continuum_profile(s: &Setup, ip: &Interpolant, rc: f64, r_cell: f64) -> CellP
             &fit,
             rc,
             s.mean_length,
-            o.s,
-            o.fb,
-            nodes.len(),
-            fibers.len(),
+            (o.s, o.fb),
+            (nodes.len(), fibers.len()),
         );
     }
     out
