@@ -270,10 +270,7 @@ fn ensembles_do_not_depend_on_the_thread_count() {
     .unwrap();
     let ens: serde_json::Value = serde_json::from_str(&one.0).unwrap();
     assert_eq!(ens["runs"][1], serde_json::to_value(&alone).unwrap());
-    assert_eq!(
-        ens["summary"]["profile"]["u"][0]["mean"].as_f64().is_some(),
-        true
-    );
+    assert!(ens["summary"]["profile"]["u"][0]["mean"].as_f64().is_some());
 }
 
 /// Typed errors for a bad contraction, no steps, too many bins.

@@ -426,23 +426,29 @@ fn seed_progress(what: &str, show: bool, done: usize, total: usize) {
     }
 }
 
-/// The columns of the cell table (the continuum's beside the network's).
+/// The columns of the cell table (the continuum's beside the network's; an ensemble's
+/// standard errors beside the network's values).
 fn cell_table_key(k: &str) -> bool {
-    matches!(
-        k,
-        "r" | "u"
-            | "continuum_u"
-            | "k"
-            | "continuum_k"
-            | "s"
-            | "continuum_s"
-            | "rho"
-            | "continuum_rho"
-            | "fb"
-            | "continuum_fb"
-            | "gamma"
-            | "nodes"
-    ) || k.ends_with("_sem") && !k.starts_with("continuum") && !k.starts_with("nodes")
+    let base = |k: &str| {
+        matches!(
+            k,
+            "r" | "u"
+                | "continuum_u"
+                | "k"
+                | "continuum_k"
+                | "s"
+                | "continuum_s"
+                | "rho"
+                | "continuum_rho"
+                | "fb"
+                | "continuum_fb"
+                | "gamma"
+                | "nodes"
+        )
+    };
+    base(k)
+        || k.strip_suffix("_sem")
+            .is_some_and(|b| base(b) && !b.starts_with("continuum") && !matches!(b, "r" | "nodes"))
 }
 
 /// Rows of a profile's columns, the continuum's as `continuum_*`, ensemble values as the mean
