@@ -38,6 +38,7 @@ use crate::kernel::stress::Kernel;
 use crate::kinematics::MAX_STRAIN;
 use crate::law::FiberLaw;
 use crate::numeric::adaptive;
+use crate::numeric::quadrature::{GL_ORDERS, gauss_legendre};
 
 /// The panel test of each inner integral: a panel is accepted when its 16-point value and the sum
 /// on its halves agree to this fraction of the integral's norm (shared by width). The accepted
@@ -189,17 +190,183 @@ fn inner_with<L: FiberLaw, D: Number>(
     // The pieces below the last breakpoint in c; the last piece in u = 1 - c.
     let n = breaks.len();
     let last = breaks[n - 2];
+    let omc0 = -c0 + 1.0;
+    // A law without layers: one fixed Gauss–Legendre rule per piece, its order from the
+    // Bernstein ellipse of the piece's nearest singularity (`fixed_orders`).
+    if !law.adaptive_quadrature() {
+        let lock_big = law.lock_strain().map(|es| es * (2.0 + es));
+        let re_breaks: [f64; 4] = std::array::from_fn(|k| breaks.get(k).map_or(1.0, |b| b.re()));
+        let taut_piece = |lo: f64, hi: f64| {
+            let m = 0.5 * (lo + hi);
+            if taut_low { m < c0r } else { m > c0r }
+        };
+        if let Some(orders) = fixed_orders(
+            &re_breaks[..n],
+            lt2.re(),
+            diff.re(),
+            lock_big.map(|l| l - et_big.re()),
+            taut_piece,
+        ) {
+            let mut r = [D::zero(); 3];
+            for k in 0..n - 1 {
+                let (lo, hi) = (breaks[k], breaks[k + 1]);
+                if hi.re() <= lo.re() {
+                    continue;
+                }
+                let top = k == n - 2;
+                // The last piece in u = 1 - c, on [0, 1 - lo].
+                let (a, b) = if top {
+                    (D::zero(), -lo + 1.0)
+                } else {
+                    (lo, hi)
+                };
+                let half = (b - a) * 0.5;
+                let mid = (b + a) * 0.5;
+                let mut q = [D::zero(); 3];
+                for &(x, w) in gauss_legendre(orders[k]) {
+                    let t = mid + half * x;
+                    let v = if top {
+                        eval(-t + 1.0, t, omc0 - t)
+                    } else {
+                        eval(t, -t + 1.0, t - c0)
+                    };
+                    for j in 0..3 {
+                        q[j] += v[j] * w;
+                    }
+                }
+                for j in 0..3 {
+                    r[j] += q[j] * half;
+                }
+            }
+            return Ok([r[0], r[1], r[2], fb]);
+        }
+    }
     let mut r = [D::zero(); 3];
     if n > 2 {
         r = adaptive::integrate(&breaks[..n - 1], INNER_RTOL, &mut |c: D| {
             eval(c, -c + 1.0, c - c0)
         })?;
     }
-    let omc0 = -c0 + 1.0;
     let top = adaptive::integrate(&[D::zero(), -last + 1.0], INNER_RTOL, &mut |u: D| {
         eval(-u + 1.0, u, omc0 - u)
     })?;
     Ok([r[0] + top[0], r[1] + top[1], r[2] + top[2], fb])
+}
+
+/// Safety exponent on the Bernstein ellipse: a rule is sized as if the nearest singularity were
+/// at the ellipse `rho^ELLIPSE_MARGIN` (`rho` its own), which leaves room for the growth of the
+/// integrand towards the singularity (the constant `M` of the error bound).
+const ELLIPSE_MARGIN: f64 = 0.9;
+/// Target of `rho^(-2 n)` for one piece (three decades below the `1e-12` the kernel promises;
+/// the references find `<= 1e-15`).
+const FIXED_TOL: f64 = 1e-15;
+
+/// The parameter `rho` of the Bernstein ellipse (foci at the ends of `[lo, hi]`) through the point
+/// `x + i y`: the half sum of the distances to the foci, in units of the half width, is
+/// `(rho + 1/rho)/2`.
+fn bernstein_rho(lo: f64, hi: f64, x: f64, y: f64) -> f64 {
+    let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+    let (zx, zy) = ((x - mid) / half, y / half);
+    let a = 0.5 * ((zx - 1.0).hypot(zy) + (zx + 1.0).hypot(zy));
+    a + (a * a - 1.0).max(0.0).sqrt()
+}
+
+/// The Gauss–Legendre order of each inner piece between the (real) breakpoints `breaks` in `c`,
+/// for a law whose branches are analytic in the strain except at the lock, or `None` when some
+/// piece would need more than 64 nodes (the adaptive panels then take the integral).
+///
+/// On a piece, the integrand is analytic in `c` except where `|m|^2 = lt2 + diff c^2` vanishes
+/// (the square root `|m|`; `c^2 = -lt2/diff`) and, on a taut piece, at the lock
+/// (`|m| = 1 + eps*`, `c^2 = lock_rel/diff` with `lock_rel = E* - E_t`, `E* = eps* (2 + eps*)`).
+/// Gauss–Legendre with `n` nodes then converges like `rho^(-2n)` (Trefethen, *Approximation
+/// Theory and Approximation Practice*, Thm 19.3: error `<= (64/15) M rho^(-2n)/(rho^2 - 1)` for an
+/// integrand analytic and bounded by `M` inside the ellipse `E_rho`), `rho` that of the nearest
+/// singularity. The order is the smallest with `(rho^m)^(-2n) <= 1e-15`, `m = 0.9`.
+fn fixed_orders(
+    breaks: &[f64],
+    lt2: f64,
+    diff: f64,
+    lock_rel: Option<f64>,
+    taut_piece: impl Fn(f64, f64) -> bool,
+) -> Option<[usize; 3]> {
+    let mut orders = [8usize; 3];
+    for (k, w) in breaks.windows(2).enumerate() {
+        let (lo, hi) = (w[0], w[1]);
+        if hi <= lo {
+            continue;
+        }
+        let mut rho = f64::INFINITY;
+        if diff != 0.0 {
+            let mut qs = [Some(-lt2 / diff), None];
+            if taut_piece(lo, hi) {
+                qs[1] = lock_rel.map(|l| l / diff);
+            }
+            for q in qs.into_iter().flatten() {
+                let r = q.abs().sqrt();
+                let pts = if q >= 0.0 {
+                    [(r, 0.0), (-r, 0.0)]
+                } else {
+                    [(0.0, r), (0.0, r)]
+                };
+                for (x, y) in pts {
+                    rho = rho.min(bernstein_rho(lo, hi, x, y));
+                }
+            }
+        }
+        let need = if rho.is_finite() && rho > 1.0 {
+            (-FIXED_TOL.ln()) / (2.0 * ELLIPSE_MARGIN * rho.ln())
+        } else if rho.is_infinite() {
+            0.0
+        } else {
+            return None;
+        };
+        if !(need <= 64.0) {
+            return None;
+        }
+        orders[k] = GL_ORDERS
+            .iter()
+            .copied()
+            .find(|&m| m as f64 >= need)
+            .unwrap_or(64);
+    }
+    Some(orders)
+}
+
+/// The number of trapezoidal intervals on `[0, pi/2]` for the outer average of the general case,
+/// or `None` when no a-priori count applies (the doubling trapezoid then decides).
+///
+/// The inner integral depends on `phi` through `E_t(phi) = Ebar + dE cos 2 phi`, and is analytic
+/// in `E_t` except where the crossover cone reaches the equator (`E_t = 0`), a transverse stretch
+/// vanishes (`E_t = -1`), the transverse strain reaches the lock (`E_t = E*`) or the anisotropy
+/// vanishes (`E_t = E_a`). Each such value is reached at a complex `theta = 2 phi` with
+/// `|Im theta| = acosh(|(E_s - Ebar)/dE|)`; the trapezoidal rule with `N` nodes per period of
+/// a periodic function analytic in the strip `|Im theta| < a` converges like `exp(-a N)`
+/// (Trefethen and Weideman, SIAM Review 56 (2014), Thm 3.2: error `<= 4 pi M/(exp(a N) - 1)`).
+/// The count is sized for `exp(-0.9 a N) <= 1e-15`; `n` intervals on `[0, pi/2]` of the even
+/// `pi`-periodic integrand are `N = 2n` nodes per period `2 pi` of `theta`.
+fn trapezoid_intervals(ea: f64, eb: f64, ec: f64, lock_big: Option<f64>) -> Option<usize> {
+    let (mean, half) = (0.5 * (eb + ec), 0.5 * (eb - ec));
+    if half == 0.0 {
+        return Some(4);
+    }
+    let mut a = f64::INFINITY;
+    for es in [Some(0.0), Some(-1.0), Some(ea), lock_big]
+        .into_iter()
+        .flatten()
+    {
+        let r = ((es - mean) / half).abs();
+        if r <= 1.0 {
+            return None;
+        }
+        a = a.min(r.acosh());
+    }
+    let nodes = -(FIXED_TOL.ln()) / (ELLIPSE_MARGIN * a);
+    let n = (0.5 * nodes).ceil().max(4.0);
+    if n <= TRAPEZOID_MAX as f64 {
+        Some(n as usize)
+    } else {
+        None
+    }
 }
 
 /// Finite strains, positive stretches, below the law's lock.
@@ -334,6 +501,8 @@ pub fn principal<L: FiberLaw, D: Number>(
         1
     } else if plain && r[0] == r[1] {
         2
+    } else if let Some(z) = zero_axis(&r) {
+        z
     } else {
         let pos = r.iter().filter(|&&x| x > 0.0).count();
         let neg = r.iter().filter(|&&x| x < 0.0).count();
@@ -364,6 +533,9 @@ pub fn principal<L: FiberLaw, D: Number>(
         out.i[c] = jt * 0.5;
         out.fb = fb;
         return Ok(out);
+    }
+    if r[axis] == 0.0 && r[b] * r[c] < 0.0 {
+        return zero_strain_outer(law, kernel, big, sq, axis, b, c, out);
     }
     // Outer trapezoidal average over phi in [0, pi/2], nodes phi_j = j (pi/2)/n.
     let node = |phi: f64| -> Result<[D; 5], FiberError> {
@@ -402,6 +574,28 @@ pub fn principal<L: FiberLaw, D: Number>(
                 Ok([w, ja, jt * c2, jt * s2, fb])
             },
         );
+    }
+    if !law.adaptive_quadrature()
+        && let Some(n) = trapezoid_intervals(
+            r[axis],
+            r[b],
+            r[c],
+            law.lock_strain().map(|es| es * (2.0 + es)),
+        )
+    {
+        let mut sum = [D::zero(); 5];
+        let h = std::f64::consts::FRAC_PI_2 / n as f64;
+        for j in 0..=n {
+            let wt = if j == 0 || j == n { 0.5 } else { 1.0 };
+            add(&mut sum, node(h * j as f64)?, wt);
+        }
+        let mean: [D; 5] = std::array::from_fn(|k| sum[k] / n as f64);
+        out.energy = mean[0];
+        out.i[axis] = mean[1];
+        out.i[b] = mean[2];
+        out.i[c] = mean[3];
+        out.fb = mean[4];
+        return Ok(out);
     }
     let mut sum = [D::zero(); 5];
     add(&mut sum, node(0.0)?, 0.5);
@@ -449,6 +643,126 @@ pub fn principal<L: FiberLaw, D: Number>(
         }
         prev = mean;
     }
+}
+
+/// The axis for principal strains of which one is exactly zero and the other two of opposite
+/// signs (simple shear, stretch thinning with a held direction): that one.
+fn zero_axis(r: &[f64; 3]) -> Option<usize> {
+    (0..3).find(|&i| {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        r[i] == 0.0 && r[j] * r[k] < 0.0
+    })
+}
+
+/// The points `phi` (as `(re, im)`, nearest `[0, pi/2]`) where `E_t(phi) = mean + half cos 2 phi`
+/// takes the real value `es` off the real axis (`|es - mean| > |half|`).
+fn complex_phis(mean: f64, half: f64, es: f64) -> Vec<(f64, f64)> {
+    let r = (es - mean) / half;
+    if !r.is_finite() || r.abs() <= 1.0 {
+        return Vec::new();
+    }
+    let im = 0.5 * r.abs().acosh();
+    let re0 = if r > 0.0 {
+        0.0
+    } else {
+        std::f64::consts::FRAC_PI_2
+    };
+    vec![
+        (re0, im),
+        (re0 + std::f64::consts::PI, im),
+        (re0 - std::f64::consts::PI, im),
+    ]
+}
+
+/// The averages when the axis strain is exactly zero and the transverse ones differ in sign
+/// (module docs, "zero principal strain"). About that axis `|m|^2 - 1 = E_t(phi) (1 - c^2)`: a
+/// meridian is taut or buckled as a whole, the inner integrals have no crossover cone, and the
+/// outer integrand has one kink, at `phi0` where `E_t(phi0) = 0`
+/// (`cos^2 phi0 = -E_c/(E_b - E_c)`), and is analytic on either side. Each side is taken by one
+/// Gauss–Legendre rule sized by the Bernstein ellipse of its nearest complex singularity
+/// (`E_t = -1`, `E_t = E*`), as the inner pieces are; by the adaptive panels for a law that asks
+/// for them (its kink adds the `phi` where `E_t = E_s`) or when more than 64 nodes would be
+/// needed. The kink is a dual breakpoint, which keeps the derivative of `fb` exact.
+#[allow(clippy::too_many_arguments)]
+fn zero_strain_outer<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    big: [D; 3],
+    sq: [D; 3],
+    axis: usize,
+    b: usize,
+    c: usize,
+    out: SphereAverages<D>,
+) -> Result<SphereAverages<D>, FiberError> {
+    let node = |phi: D| -> Result<[D; 5], FiberError> {
+        let (s, co) = phi.sin_cos();
+        let (c2, s2) = (co * co, s * s);
+        let et = big[b] * c2 + big[c] * s2;
+        let lt2 = sq[b] * c2 + sq[c] * s2;
+        let [w, ja, jt, fb] = inner(law, kernel, big[axis], et, sq[axis], lt2)?;
+        Ok([w, ja, jt * c2, jt * s2, fb])
+    };
+    let phi_at = |es: D| ((-big[c] + es) / (big[b] - big[c])).sqrt().acos();
+    let phi0 = phi_at(D::zero());
+    let mut breaks = vec![D::zero(), phi0, D::from(std::f64::consts::FRAC_PI_2)];
+    if let Some(es) = law.taut_kink() {
+        let big_s = es * (2.0 + es);
+        let (lo, hi) = (big[b].re().min(big[c].re()), big[b].re().max(big[c].re()));
+        if lo < big_s && big_s < hi {
+            breaks.push(phi_at(D::from(big_s)));
+        }
+    }
+    breaks.sort_by(|x, y| x.re().total_cmp(&y.re()));
+    if law.adaptive_quadrature() {
+        return outer_adaptive(&breaks, out, axis, b, c, node);
+    }
+    let (mean, half) = (
+        0.5 * (big[b].re() + big[c].re()),
+        0.5 * (big[b].re() - big[c].re()),
+    );
+    let mut sing = complex_phis(mean, half, -1.0);
+    if let Some(es) = law.lock_strain() {
+        sing.extend(complex_phis(mean, half, es * (2.0 + es)));
+    }
+    let mut orders = Vec::with_capacity(breaks.len());
+    for w in breaks.windows(2) {
+        let (lo, hi) = (w[0].re(), w[1].re());
+        let rho = sing
+            .iter()
+            .map(|&(x, y)| bernstein_rho(lo, hi, x, y))
+            .fold(f64::INFINITY, f64::min);
+        let need = if rho.is_infinite() {
+            0.0
+        } else {
+            (-FIXED_TOL.ln()) / (2.0 * ELLIPSE_MARGIN * rho.ln())
+        };
+        match GL_ORDERS.iter().copied().find(|&m| m as f64 >= need) {
+            Some(m) => orders.push(m.max(12)),
+            None => return outer_adaptive(&breaks, out, axis, b, c, node),
+        }
+    }
+    let mut sum = [D::zero(); 5];
+    for (w, &order) in breaks.windows(2).zip(&orders) {
+        if w[1].re() <= w[0].re() {
+            continue;
+        }
+        let half = (w[1] - w[0]) * 0.5;
+        let mid = (w[1] + w[0]) * 0.5;
+        for &(x, wt) in gauss_legendre(order) {
+            let v = node(mid + half * x)?;
+            for k in 0..5 {
+                sum[k] += v[k] * half * wt;
+            }
+        }
+    }
+    let k = std::f64::consts::FRAC_2_PI;
+    let mut out = out;
+    out.energy = sum[0] * k;
+    out.i[axis] = sum[1] * k;
+    out.i[b] = sum[2] * k;
+    out.i[c] = sum[3] * k;
+    out.fb = sum[4] * k;
+    Ok(out)
 }
 
 /// The outer average over `phi` by adaptive panels between `breaks`.
