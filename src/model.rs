@@ -17,7 +17,9 @@
 use crate::analytic::limits::{Limits, limits};
 use crate::asymptotic::far_field::{FarFieldCurve, far_field_curve};
 use crate::asymptotic::near_lock::{NearLock, near_lock};
-use crate::asymptotic::series::{SmallStretchSeries, small_stretch_series};
+use crate::asymptotic::series::{
+    SmallStretchSeries, small_stretch_series, small_stretch_series_sphere,
+};
 use crate::error::{FiberError, not_nan};
 use crate::kernel::Kernel;
 use crate::kernel::general::{
@@ -29,7 +31,9 @@ use crate::law::{FiberLaw, Law, check_law};
 use crate::network::{Network, NetworkSweep, NetworkUniaxialOptions, network_uniaxial};
 use crate::problems::cell::{CellFields, CellSolution, solve_cell, traction_curve};
 use crate::problems::uniaxial::{UniaxialPoint, solve_uniaxial, sweep_uniaxial_with_progress};
-use crate::problems::uniaxial_sphere::{solve_uniaxial_sphere, sweep_uniaxial_sphere};
+use crate::problems::uniaxial_sphere::{
+    HeldPoint, solve_held_sphere, solve_uniaxial_sphere, sweep_held_sphere, sweep_uniaxial_sphere,
+};
 use serde::Serialize;
 
 pub use crate::problems::cell::{CellLoad, CellOptions, Outer};
@@ -208,6 +212,40 @@ impl<L: FiberLaw + Clone> Model<L> {
             .collect()
     }
 
+    /// Stretch thinning in 3D: the `y` direction held at stretch 1, `x` free of traction
+    /// ([`crate::problems::uniaxial_sphere::solve_held_sphere`]).
+    ///
+    /// # Errors
+    /// [`FiberError::Unsupported`] in 2D (holding the only lateral direction is extension:
+    /// [`crate::kernel::general::rheometer`]); as [`Model::uniaxial_in`] otherwise.
+    pub fn uniaxial_held(&self, dim: Dim, stretch: Stretch) -> Result<HeldPoint, FiberError> {
+        held_dim(dim)?;
+        check_held(solve_held_sphere(&self.law, self.kernel, stretch)?)
+    }
+
+    /// A sweep of stretch thinning in 3D (as [`Model::sweep_in`]).
+    ///
+    /// # Errors
+    /// As [`Model::uniaxial_held`] and [`Model::sweep_in`].
+    pub fn sweep_held(&self, dim: Dim, opts: &SweepOptions) -> Result<Vec<HeldPoint>, FiberError> {
+        held_dim(dim)?;
+        let scale = match (opts.max_strain, self.law.lock_strain()) {
+            (Some(s), _) => s,
+            (None, Some(es)) => es,
+            (None, None) => {
+                return Err(FiberError::OutOfRange {
+                    name: "max_strain",
+                    range: "(0, inf) (required for a law without a lock)",
+                    value: f64::NAN,
+                });
+            }
+        };
+        sweep_held_sphere(&self.law, self.kernel, opts.points, scale)?
+            .into_iter()
+            .map(check_held)
+            .collect()
+    }
+
     /// Uniaxial stretch with traction-free sides at one axial stretch.
     ///
     /// # Errors
@@ -303,7 +341,19 @@ impl<L: FiberLaw + Clone> Model<L> {
     /// # Errors
     /// As [`crate::asymptotic::series::small_stretch_series`].
     pub fn series(&self, order: usize) -> Result<SmallStretchSeries, FiberError> {
-        let s = small_stretch_series(&self.law, self.kernel, order)?;
+        self.series_in(Dim::Two, order)
+    }
+
+    /// The small-stretch series to `order` in `dim` dimensions (3D: both lateral directions
+    /// free, [`crate::asymptotic::series::small_stretch_series_sphere`]).
+    ///
+    /// # Errors
+    /// As [`Model::series`].
+    pub fn series_in(&self, dim: Dim, order: usize) -> Result<SmallStretchSeries, FiberError> {
+        let s = match dim {
+            Dim::Two => small_stretch_series(&self.law, self.kernel, order)?,
+            Dim::Three => small_stretch_series_sphere(&self.law, self.kernel, order)?,
+        };
         let finite = [&s.nu, &s.lambda_x, &s.rho, &s.e_zz]
             .iter()
             .all(|v| v.iter().all(|c| c.is_finite()));
@@ -376,6 +426,23 @@ fn check_point(p: UniaxialPoint) -> Result<UniaxialPoint, FiberError> {
     not_nan(p.fb, "the buckled fraction")?;
     not_nan(p.dln_lambda_x, "the path tangent")?;
     Ok(p)
+}
+
+fn held_dim(dim: Dim) -> Result<(), FiberError> {
+    match dim {
+        Dim::Three => Ok(()),
+        Dim::Two => Err(FiberError::Unsupported {
+            what: "a held lateral direction in two dimensions (holding the only lateral direction is extension: `fibernet extension --dim 2`)",
+        }),
+    }
+}
+
+fn check_held(p: HeldPoint) -> Result<HeldPoint, FiberError> {
+    not_nan(p.sigma_yy + p.dsigma_yy, "the holding stress")?;
+    Ok(HeldPoint {
+        point: check_point(p.point)?,
+        ..p
+    })
 }
 
 fn check_cell(s: CellSolution) -> Result<CellSolution, FiberError> {

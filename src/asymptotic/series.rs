@@ -16,7 +16,9 @@
 
 use crate::Number;
 use crate::analytic::small_strain::nu_c;
+use crate::analytic::sphere::nu_c as nu_c_sphere;
 use crate::error::FiberError;
+use crate::kernel::sphere::axisymmetric_scaled;
 use crate::kernel::stress::{Kernel, reduced_integrals};
 use crate::kinematics::Deformation;
 use crate::law::FiberLaw;
@@ -112,6 +114,83 @@ pub fn small_stretch_series<L: FiberLaw>(
         1..=6 => series_n::<L, 7>(law, kernel, order),
         7..=12 => series_n::<L, 13>(law, kernel, order),
         13..=MAX_ORDER => series_n::<L, 25>(law, kernel, order),
+        _ => Err(FiberError::OutOfRange {
+            name: "order",
+            range: "1..=24",
+            value: order as f64,
+        }),
+    }
+}
+
+/// `G3(e, nu) = I_t(e, -e nu)/e` on the sphere's scaled kernel, with `I_a/e`.
+fn g3<L: FiberLaw, D: Number>(law: &L, kernel: Kernel, e: D, nu: D) -> Result<(D, D), FiberError> {
+    let [ia, it] = axisymmetric_scaled(law, kernel, e, D::one(), -nu)?;
+    Ok((it, ia))
+}
+
+fn series_sphere_n<L: FiberLaw, const N: usize>(
+    law: &L,
+    kernel: Kernel,
+    order: usize,
+) -> Result<SmallStretchSeries, FiberError> {
+    let nu0 = nu_c_sphere(law.stiffness_ratio())?;
+    let (_, g_nu) = first_derivative(
+        |nu: Dual64| {
+            g3(law, kernel, Dual64::from(0.0), nu)
+                .map(|(a, _)| a)
+                .unwrap_or(Dual64::from(f64::NAN))
+        },
+        nu0,
+    );
+    if !g_nu.is_finite() || g_nu == 0.0 {
+        return Err(FiberError::NoConvergence {
+            solver: "3D small-stretch series",
+            reason: format!("dG/dnu = {g_nu} at e = 0"),
+        });
+    }
+    let e = Taylor::<N>::variable(0.0);
+    let mut nu = Taylor::<N>::constant(nu0);
+    for _ in 0..order {
+        let (r, _) = g3(law, kernel, e, nu)?;
+        nu -= r / g_nu;
+    }
+    let (_, ia) = g3(law, kernel, e, nu)?;
+    let lx = -(e * nu) + 1.0;
+    let rho = ((e + 1.0) * lx * lx).recip();
+    // E_zz = Sigma_zz/e = (lz/lx^2) I_a/e.
+    let e_zz = (e + 1.0) / (lx * lx) * ia;
+    let take = |s: Taylor<N>| s.coeffs()[..=order].to_vec();
+    Ok(SmallStretchSeries {
+        nu: take(nu),
+        lambda_x: take(lx),
+        rho: take(rho),
+        e_zz: take(e_zz),
+    })
+}
+
+/// The small-stretch series of 3D uniaxial stretch (both lateral directions free,
+/// `F = diag(1 + e, lx, lx)`), to `order`: as [`small_stretch_series`], on the sphere's scaled
+/// kernel ([`axisymmetric_scaled`]); `nu[0]` is the 3D `nu_c` of the quintic
+/// ([`crate::analytic::sphere::nu_c`]), `rho = 1/((1 + e) lx^2)`, `E_zz = (lz/lx^2) I_a/e`.
+///
+/// ```
+/// use fibernet::{PaperLaw, Kernel, asymptotic::series::small_stretch_series_sphere};
+/// let s = small_stretch_series_sphere(&PaperLaw::material_linear(), Kernel::Virial, 3).unwrap();
+/// approx::assert_relative_eq!(s.nu[0], 0.25, max_relative = 1e-14);
+/// approx::assert_relative_eq!(s.e_zz[0], 1.0 / 6.0, max_relative = 1e-14);
+/// ```
+///
+/// # Errors
+/// As [`small_stretch_series`].
+pub fn small_stretch_series_sphere<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    order: usize,
+) -> Result<SmallStretchSeries, FiberError> {
+    match order {
+        1..=6 => series_sphere_n::<L, 7>(law, kernel, order),
+        7..=12 => series_sphere_n::<L, 13>(law, kernel, order),
+        13..=MAX_ORDER => series_sphere_n::<L, 25>(law, kernel, order),
         _ => Err(FiberError::OutOfRange {
             name: "order",
             range: "1..=24",

@@ -47,6 +47,9 @@ enum Command {
         /// Highest order, 1..=24.
         #[arg(long, default_value_t = 6, value_parser = clap::value_parser!(u32).range(1..=24))]
         order: u32,
+        /// Dimension of the network: 2 (circle) or 3 (sphere, both lateral directions free).
+        #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(2..=3))]
+        dim: u32,
         /// Print one JSON document.
         #[arg(long)]
         json: bool,
@@ -167,12 +170,33 @@ struct UniaxialArgs {
     /// Dimension of the network: 2 (circle) or 3 (sphere; s is then S3 = <P2(cos theta)>).
     #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(2..=3))]
     dim: u32,
+    /// Lateral directions in 3D: both free (default), or `held`: stretch thinning, y held at
+    /// stretch 1 and x free (F = diag(lz, 1, lx)); adds lambda_y, sigma_yy, dsigma_yy.
+    #[arg(long, value_enum, default_value_t = LateralArg::Free)]
+    lateral: LateralArg,
     /// Output format.
     #[arg(long, value_enum)]
     format: Option<Format>,
     /// Print one JSON document (same as --format json).
     #[arg(long, conflicts_with = "format")]
     json: bool,
+}
+
+/// `--lateral`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum LateralArg {
+    /// Both lateral directions free of traction.
+    Free,
+    /// One lateral direction held (stretch thinning; 3D only).
+    Held,
+}
+
+fn dim_of(d: u32) -> fibernet::Dim {
+    if d == 3 {
+        fibernet::Dim::Three
+    } else {
+        fibernet::Dim::Two
+    }
 }
 
 fn parse_f64(s: &str) -> Result<f64, String> {
@@ -483,8 +507,13 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
             out.push_str(&fibernet::report::derive::derive(&topic, &l, law.kernel())?);
             Ok(())
         }
-        Command::Series { law, order, json } => {
-            let s = law.model()?.series(order as usize)?;
+        Command::Series {
+            law,
+            order,
+            dim,
+            json,
+        } => {
+            let s = law.model()?.series_in(dim_of(dim), order as usize)?;
             out.push_str(&output::render_series(&s, json));
             Ok(())
         }
@@ -588,6 +617,22 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
             points: n as usize,
             max_strain: Some(scale),
         };
+        if args.lateral == LateralArg::Held {
+            let pts = model.sweep_held(dim_of(args.dim), &opts)?;
+            if format == Format::Table {
+                out.push_str(&output::uniaxial_table_title(model.law(), model.kernel()));
+                out.push_str(
+                    "# three dimensions, y held (stretch thinning; s is S3 = <P2(cos theta)>)\n",
+                );
+            }
+            out.push_str(&output::render_list(
+                &pts,
+                format,
+                "points",
+                output::uniaxial_table_column,
+            ));
+            return Ok(());
+        }
         if args.dim == 3 {
             let pts = model.sweep_in(fibernet::Dim::Three, &opts)?;
             if format == Format::Table {
@@ -631,6 +676,11 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
         (None, Some(x)) => Stretch::Reduced(x),
         _ => unreachable!("clap requires one of --stretch, --reduced, --sweep"),
     };
+    if args.lateral == LateralArg::Held {
+        let p = model.uniaxial_held(dim_of(args.dim), input)?;
+        out.push_str(&output::render_one(&p, format));
+        return Ok(());
+    }
     let p = if args.dim == 3 {
         model.uniaxial_in(fibernet::Dim::Three, input)?
     } else {

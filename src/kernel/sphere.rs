@@ -798,3 +798,78 @@ fn outer_adaptive<D: Number>(
     out.fb = v[4] * k;
     Ok(out)
 }
+
+/// Gauss–Legendre order of each piece of [`axisymmetric_scaled`].
+const SCALED_ORDER: usize = 48;
+
+/// The axisymmetric stress averages on *scaled* strains: axial strain `e s_a`, transverse
+/// `e s_t`, returned divided by `e`, `[I_a/e, I_t/e]` (`I_t` the sum over both transverse
+/// axes, `J_t`), regular at `e = 0`: the small-stretch series' equation (the 3D analogue of
+/// [`crate::kinematics::Deformation::from_scaled_strains`]). The branches and the crossover cone
+/// follow the signs of `s_a`, `s_t` (taut where `G = S_t + (S_a - S_t) c^2 > 0`,
+/// `S_i = s_i (2 + e s_i)`, `|m|^2 - 1 = e G`), so that `e` may be a truncated Taylor series
+/// with zero real part.
+///
+/// Each piece (`[0, c0]`, `[c0, 1]`) is taken by one 48-point Gauss–Legendre rule: at `e = 0`
+/// the Taylor coefficient of order `k` of the integrand is a polynomial in `c` (each order of
+/// `e` brings at most one factor `G`, of degree 2, and the law's and the kinematics' functions
+/// are analytic at zero strain), of degree at most `2k + 4` also after the piece is mapped to a
+/// fixed interval (the cone `c0(e)` is a series too), so the rule is exact to order 45 and the
+/// coefficients carry only rounding. For a real `e != 0` it is accurate only while the
+/// singularities stay far (small strains): the series' use.
+///
+/// # Errors
+/// [`FiberError::OutOfRange`] when `s_a` and `s_t` are not of opposite signs (no cone).
+pub fn axisymmetric_scaled<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    e: D,
+    sa: D,
+    st: D,
+) -> Result<[D; 2], FiberError> {
+    if !(sa.re() * st.re() < 0.0) {
+        return Err(FiberError::OutOfRange {
+            name: "scaled strains",
+            range: "axial and transverse of opposite signs",
+            value: sa.re(),
+        });
+    }
+    let big_a = sa * (e * sa + 2.0);
+    let big_t = st * (e * st + 2.0);
+    let diff = big_a - big_t;
+    let c0 = (-big_t / diff).sqrt();
+    let taut_low = sa.re() < 0.0;
+    let unit = matches!(kernel, Kernel::Unit);
+    let lock = law.lock_strain();
+    let eval = |c: D, taut: bool| -> [D; 2] {
+        let c2 = c * c;
+        let s2 = -c2 + 1.0;
+        let g = big_t + diff * c2; // (|m|^2 - 1)/e
+        let m = (e * g + 1.0).sqrt();
+        let eps_over_e = g / (m + 1.0);
+        let eps = e * eps_over_e;
+        let ratio = if taut {
+            law.taut_ratio(eps, lock.map(|es| -eps + es))
+        } else {
+            law.buckled_ratio(eps)
+        };
+        let t_over_e = ratio * eps_over_e;
+        let f = if unit {
+            t_over_e / (m * m)
+        } else {
+            t_over_e / m
+        };
+        [f * c2, f * s2]
+    };
+    let mut out = [D::zero(); 2];
+    for (lo, hi, taut) in [(D::zero(), c0, taut_low), (c0, D::one(), !taut_low)] {
+        let half = (hi - lo) * 0.5;
+        let mid = (hi + lo) * 0.5;
+        for &(x, w) in gauss_legendre(SCALED_ORDER) {
+            let v = eval(mid + half * x, taut);
+            out[0] += v[0] * half * w;
+            out[1] += v[1] * half * w;
+        }
+    }
+    Ok(out)
+}

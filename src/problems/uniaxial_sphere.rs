@@ -19,8 +19,9 @@
 use crate::Number;
 use crate::error::FiberError;
 use crate::kernel::Kernel;
-use crate::kernel::sphere::axisymmetric_stress;
+use crate::kernel::sphere::{axisymmetric_stress, principal};
 use crate::law::FiberLaw;
+use crate::numeric::quadrature::carlson_rd;
 use crate::numeric::roots::{Ad, GenericResidual, Tolerance, newton_in_bracket};
 use crate::problems::uniaxial::{Stretch, UniaxialPoint, resolve};
 use num_dual::{Dual64, DualNum};
@@ -188,5 +189,181 @@ pub fn sweep_uniaxial_sphere<L: FiberLaw>(
     crate::problems::uniaxial::sweep_points(n)
         .into_iter()
         .map(|xr| solve_uniaxial_sphere(law, kernel, Stretch::Strain(scale * xr)))
+        .collect()
+}
+
+/// One point of stretch thinning in 3D: `F = diag(lz, 1, lx)` (axes `z, y, x`), `lz`
+/// prescribed, `y` held, `lx` from `sigma_xx = 0` (MODEL.md §10, "Stretch thinning"). The keys of
+/// [`UniaxialPoint`] (with `lambda_x` the free lateral stretch, `nu = (1 - lx)/(lz - 1)`,
+/// `rho = 1/(lz lx)`, `Sigma_zz = (lz/lx) I_z`, `s` the order `S3` about the stretch axis,
+/// `alpha0` the half-angle of the taut wedge about the held axis, with `fb = 1 - 2 alpha0/pi`),
+/// and the stress that holds `y`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct HeldPoint {
+    /// The keys of a free uniaxial point.
+    #[serde(flatten)]
+    pub point: UniaxialPoint,
+    /// The held stretch, 1.
+    pub lambda_y: f64,
+    /// The Cauchy stress `sigma_yy = I_y/(lz lx)` needed to hold `y` (units `rho0 c0`).
+    pub sigma_yy: f64,
+    /// Its tangent `d sigma_yy/d lz` along the path.
+    pub dsigma_yy: f64,
+}
+
+struct HeldResidual<'a, L> {
+    law: &'a L,
+    kernel: Kernel,
+    e1: f64,
+}
+
+impl<L: FiberLaw> GenericResidual for HeldResidual<'_, L> {
+    fn residual<D: Number>(&self, x: D) -> Result<D, FiberError> {
+        Ok(principal(
+            self.law,
+            self.kernel,
+            [D::from(self.e1), D::zero(), x.exp_m1()],
+        )?
+        .i[2])
+    }
+}
+
+/// `S3 = <P2(cos theta~)>` about the axis 1 of `diag(l1, l2, l3)`:
+/// `<cos^2 theta~> = R_D(l2^-2, l3^-2, l1^-2)/(3 l1 l2 l3)` (Carlson; from
+/// `<n_1^2/(n.A n)> = (1/2) int_0^inf (1 + a_1 t)^(-3/2) (1 + a_2 t)^(-1/2) (1 + a_3 t)^(-1/2) dt`,
+/// `A = diag(l_i^2)`, the Gaussian form of the sphere average).
+pub fn order_s3_general(l: [f64; 3]) -> f64 {
+    let inv = |x: f64| 1.0 / (x * x);
+    let rd = carlson_rd(inv(l[1]), inv(l[2]), inv(l[0]));
+    0.5 * rd / (l[0] * l[1] * l[2]) - 0.5
+}
+
+/// One point of stretch thinning in 3D (the `y` direction held; [`HeldPoint`]).
+///
+/// ```
+/// use fibernet::{LinearLaw, Kernel, Stretch, problems::uniaxial_sphere::solve_held_sphere};
+/// // Material-linear small strain: sigma_xx = lambda (e_z + e_x) + 2 mu e_x = 0 with
+/// // lambda = mu gives nu = 1/3 (MODEL.md §10).
+/// let p = solve_held_sphere(&LinearLaw, Kernel::Virial, Stretch::Strain(1e-6)).unwrap();
+/// approx::assert_relative_eq!(p.point.nu, 1.0 / 3.0, max_relative = 1e-5);
+/// ```
+///
+/// # Errors
+/// As [`solve_uniaxial_sphere`].
+pub fn solve_held_sphere<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    input: Stretch,
+) -> Result<HeldPoint, FiberError> {
+    let (e1, reduced, _) = resolve(law, input)?;
+    let res = HeldResidual { law, kernel, e1 };
+    let f = |x: f64| res.residual(x);
+    let hi = (0.0, f(0.0)?);
+    let mut lo_x = -(0.5 * e1.ln_1p()).clamp(1e-300, 0.5);
+    let mut lo = (lo_x, f(lo_x)?);
+    while lo.1 > 0.0 {
+        if lo_x <= LN_LX_MIN {
+            return Err(FiberError::NoConvergence {
+                solver: "3D stretch thinning lateral stretch",
+                reason: format!(
+                    "no lateral stretch above 1e-12 balances the normal stress at lz = {}",
+                    1.0 + e1
+                ),
+            });
+        }
+        lo_x = (lo_x * 2.0).max(LN_LX_MIN);
+        lo = (lo_x, f(lo_x)?);
+    }
+    let tol = Tolerance {
+        abs: 1e-300,
+        rel: 4.0 * f64::EPSILON,
+    };
+    let x = newton_in_bracket(
+        Ad(HeldResidual { law, kernel, e1 }),
+        0.5 * (lo.0 + hi.0),
+        lo,
+        hi,
+        tol,
+        "3D stretch thinning lateral stretch",
+    )?;
+    let lz = 1.0 + e1;
+    let lx = x.exp();
+    let et = x.exp_m1();
+    // (I_x, Sigma_zz = (lz/lx) I_z, sigma_yy = I_y/(lz lx)) by dual numbers in e1 and in x.
+    let sigma = |e: Dual64, xx: Dual64| -> Result<[Dual64; 3], FiberError> {
+        let r = principal(law, kernel, [e, Dual64::from(0.0), xx.exp_m1()])?;
+        let inv_lx = (-xx).exp();
+        Ok([
+            r.i[2],
+            (e + 1.0) * inv_lx * r.i[0],
+            r.i[1] * inv_lx / (e + 1.0),
+        ])
+    };
+    let [ix_e, sz_e, sy_e] = sigma(Dual64::from(e1).derivative(), Dual64::from(x))?;
+    let [ix_x, sz_x, sy_x] = sigma(Dual64::from(e1), Dual64::from(x).derivative())?;
+    let dx_de = -ix_e.eps / ix_x.eps;
+    let s_zz = sz_e.re;
+    let tangent = sz_e.eps + sz_x.eps * dx_de;
+    let fb = principal(law, kernel, [e1, 0.0, et])?.fb;
+    let ln_k = e1.ln_1p() - x;
+    let ln_rho = -e1.ln_1p() - x;
+    let ln = |v: f64| if v > 0.0 { v.ln() } else { f64::NAN };
+    // The taut wedge about the held axis: cos^2 alpha0 = (1 - lx^2)/(lz^2 - lx^2).
+    let big_x = et * (2.0 + et);
+    let alpha0 = (-big_x / (e1 * (2.0 + e1) - big_x))
+        .sqrt()
+        .clamp(0.0, 1.0)
+        .acos();
+    let point = UniaxialPoint {
+        stretch: lz,
+        strain: e1,
+        reduced,
+        lambda_x: lx,
+        ln_lambda_x: x,
+        k: ln_k.exp(),
+        ln_k,
+        nu: -et / e1,
+        s: order_s3_general([lz, 1.0, lx]),
+        rho: ln_rho.exp(),
+        ln_rho,
+        fb,
+        alpha0,
+        sigma_zz: s_zz,
+        ln_sigma_zz: ln(s_zz),
+        e_zz: s_zz / e1,
+        ln_e_zz: ln(s_zz / e1),
+        e_tangent: tangent,
+        ln_e_tangent: ln(tangent),
+        dln_lambda_x: dx_de,
+    };
+    Ok(HeldPoint {
+        point,
+        lambda_y: 1.0,
+        sigma_yy: sy_e.re,
+        dsigma_yy: sy_e.eps + sy_x.eps * dx_de,
+    })
+}
+
+/// A sweep of stretch thinning, `n` points of the axial strain `scale X_i` (as
+/// [`sweep_uniaxial_sphere`]).
+///
+/// # Errors
+/// As [`sweep_uniaxial_sphere`].
+pub fn sweep_held_sphere<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    n: usize,
+    scale: f64,
+) -> Result<Vec<HeldPoint>, FiberError> {
+    if n == 0 || !(scale.is_finite() && scale > 0.0) {
+        return Err(FiberError::OutOfRange {
+            name: "points",
+            range: "at least 1, with a finite positive strain scale",
+            value: n as f64,
+        });
+    }
+    crate::problems::uniaxial::sweep_points(n)
+        .into_iter()
+        .map(|xr| solve_held_sphere(law, kernel, Stretch::Strain(scale * xr)))
         .collect()
 }
