@@ -9,6 +9,7 @@
 //! * [`limits`]: every limit of one law at once (`fibernet limits`).
 //! * [`lock`]: limits at the stiffening lock (eq:nuinf and the buckled fraction there).
 //! * [`sphere`]: the 3D small-strain closed forms (`nu_c`, `E0_zz`, a quintic in `cos alpha0`).
+//! * [`sphere_eta_laws`]: the 3D material-linear constants and the `eta -> 0`, `eta -> 1` laws.
 
 pub mod eta_laws;
 pub mod far_field;
@@ -16,3 +17,4 @@ pub mod limits;
 pub mod lock;
 pub mod small_strain;
 pub mod sphere;
+pub mod sphere_eta_laws;

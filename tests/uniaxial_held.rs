@@ -1,0 +1,201 @@
+//! Stretch thinning in 3D (issue 12): `F = diag(lz, 1, lx)`, `y` held, `lx` from
+//! `sigma_xx = 0`. Against the mpmath reference of tools/ref_uniaxial_held.py
+//! (tests/data/uniaxial_held_reference.json: 20 digits, the sphere about the stretch axis, an
+//! independent quadrature), the material-linear limit of MODEL.md §10 (`nu = 1/3`,
+//! `E = 8/45`, `sigma_yy/e = 2/45`) with its rate, the equilibrium through the general-F
+//! stress, the AD tangents against central differences, the Carlson `S3` against the
+//! axisymmetric closed form, and the refusal in 2D.
+
+mod common;
+use common::{AD_FD_RTOL, load, num, rel};
+use fibernet::kernel::Kernel;
+use fibernet::kernel::general::stress_state;
+use fibernet::problems::uniaxial_sphere::{
+    order_s3, order_s3_general, solve_held_sphere, sweep_held_sphere,
+};
+use fibernet::{AnyLaw, Dim, FiberError, LinearLaw, Model, PaperLaw, Stretch, SweepOptions};
+
+#[test]
+fn points_match_reference() {
+    let data = load("uniaxial_held_reference.json");
+    let cases = data["cases"].as_array().unwrap();
+    assert!(cases.len() >= 5);
+    let mut worst = (0.0f64, String::new());
+    for c in cases {
+        let law: AnyLaw = PaperLaw::new(
+            num(c, "eta").unwrap(),
+            num(c, "eps_star").unwrap_or(f64::INFINITY),
+        )
+        .unwrap()
+        .into();
+        let v = num(c, "value").unwrap();
+        let input = if c["input"] == "reduced" {
+            Stretch::Reduced(v)
+        } else {
+            Stretch::Strain(v)
+        };
+        let h =
+            solve_held_sphere(&law, Kernel::Virial, input).unwrap_or_else(|e| panic!("{c}: {e}"));
+        let p = &h.point;
+        for (name, got) in [
+            ("lambda_x", p.lambda_x),
+            ("nu", p.nu),
+            ("sigma_zz", p.sigma_zz),
+            ("sigma_yy", h.sigma_yy),
+            ("fb", p.fb),
+            ("s3", p.s),
+        ] {
+            let err = rel(got, num(c, name).unwrap());
+            if err > worst.0 {
+                worst = (err, format!("{name} {c}: {got}"));
+            }
+        }
+        // The taut wedge about the held axis: fb = 1 - 2 alpha0/pi.
+        assert!((p.fb - (1.0 - 2.0 * p.alpha0 / std::f64::consts::PI)).abs() < 1e-14);
+    }
+    eprintln!("WORST {:e} {}", worst.0, worst.1);
+    assert!(worst.0 < 1e-12, "{:e} {}", worst.0, worst.1);
+}
+
+#[test]
+fn material_linear_limit_and_rate() {
+    // lambda = mu = 1/15: sigma_xx = lambda (e_z + e_x) + 2 mu e_x = 0 gives e_x = -e_z/3
+    // (nu = 1/3), sigma_zz = (lambda + 2 mu) e_z + lambda e_x = (8/45) e_z,
+    // sigma_yy = lambda (e_z + e_x) = (2/45) e_z. The deviation is linear in the strain (halving
+    // the strain halves it).
+    let p = |e: f64| solve_held_sphere(&LinearLaw, Kernel::Virial, Stretch::Strain(e)).unwrap();
+    let (a, b) = (p(1e-3), p(5e-4));
+    for (name, va, vb, want) in [
+        ("nu", a.point.nu, b.point.nu, 1.0 / 3.0),
+        ("e_zz", a.point.e_zz, b.point.e_zz, 8.0 / 45.0),
+        (
+            "sigma_yy/e",
+            a.sigma_yy / 1e-3,
+            b.sigma_yy / 5e-4,
+            2.0 / 45.0,
+        ),
+    ] {
+        let (da, db) = (va - want, vb - want);
+        assert!(
+            da.abs() < 1e-3 && rel(da / db, 2.0) < 2e-2,
+            "{name}: {da} {db}"
+        );
+    }
+    let t = p(1e-7);
+    assert!(rel(t.point.nu, 1.0 / 3.0) < 1e-6);
+    assert!(rel(t.point.e_tangent, 8.0 / 45.0) < 1e-6);
+    assert!(rel(t.dsigma_yy, 2.0 / 45.0) < 1e-6);
+}
+
+#[test]
+fn x_is_traction_free_and_tangents_are_exact() {
+    let law = PaperLaw::new(0.05, 0.3).unwrap();
+    for x in [0.2, 0.7] {
+        let h = solve_held_sphere(&law, Kernel::Virial, Stretch::Reduced(x)).unwrap();
+        let p = &h.point;
+        let f = vec![
+            vec![p.stretch, 0.0, 0.0],
+            vec![0.0, 1.0, 0.0],
+            vec![0.0, 0.0, p.lambda_x],
+        ];
+        let st = stress_state(&law, Kernel::Virial, &f).unwrap();
+        assert!(rel(st.cauchy[0][0], p.sigma_zz) < 1e-12);
+        assert!(rel(st.cauchy[1][1], h.sigma_yy) < 1e-12);
+        assert!(
+            (st.cauchy[2][2] / st.cauchy[0][0]).abs() < 1e-13,
+            "{:e}",
+            st.cauchy[2][2]
+        );
+        let d = 1e-6;
+        let s = |e: f64| solve_held_sphere(&law, Kernel::Virial, Stretch::Strain(e)).unwrap();
+        let (up, dn) = (s(p.strain + d), s(p.strain - d));
+        let fd = (up.point.sigma_zz - dn.point.sigma_zz) / (2.0 * d);
+        assert!(
+            rel(p.e_tangent, fd) < AD_FD_RTOL,
+            "AD {} vs FD {fd}",
+            p.e_tangent
+        );
+        let fd = (up.sigma_yy - dn.sigma_yy) / (2.0 * d);
+        assert!(
+            rel(h.dsigma_yy, fd) < AD_FD_RTOL,
+            "AD {} vs FD {fd}",
+            h.dsigma_yy
+        );
+        let fd = (up.point.ln_lambda_x - dn.point.ln_lambda_x) / (2.0 * d);
+        assert!(rel(p.dln_lambda_x, fd) < AD_FD_RTOL);
+    }
+}
+
+#[test]
+fn carlson_s3_joins_the_axisymmetric_closed_form() {
+    for (lz, lx) in [
+        (1.3, 0.8),
+        (1.0 + 1e-9, 1.0 - 1e-9),
+        (1.1, 1e-3),
+        (0.9, 1.2),
+        (1.05, 0.97),
+    ] {
+        let (a, b) = (order_s3_general([lz, lx, lx]), order_s3(lz, lx));
+        assert!((a - b).abs() < 1e-14, "({lz}, {lx}): {a} vs {b}");
+    }
+    assert!(order_s3_general([1.0, 1.0, 1.0]).abs() < 1e-15);
+}
+
+#[test]
+fn sweep_and_refusals() {
+    let law = PaperLaw::new(0.05, 0.3).unwrap();
+    let pts = sweep_held_sphere(&law, Kernel::Virial, 6, 0.3).unwrap();
+    assert_eq!(pts.len(), 6);
+    for w in pts.windows(2) {
+        assert!(w[1].point.lambda_x < w[0].point.lambda_x);
+        assert!(w[1].point.sigma_zz > w[0].point.sigma_zz && w[1].sigma_yy > w[0].sigma_yy);
+    }
+    let model = Model::new(AnyLaw::from(law)).unwrap();
+    assert!(matches!(
+        model.uniaxial_held(Dim::Two, Stretch::Reduced(0.5)),
+        Err(FiberError::Unsupported { .. })
+    ));
+    let opts = SweepOptions {
+        points: 3,
+        max_strain: None,
+    };
+    assert!(matches!(
+        model.sweep_held(Dim::Two, &opts),
+        Err(FiberError::Unsupported { .. })
+    ));
+    assert_eq!(model.sweep_held(Dim::Three, &opts).unwrap().len(), 3);
+}
+
+#[test]
+fn cli_held_adds_keys_and_refuses_2d() {
+    let bin = env!("CARGO_BIN_EXE_fibernet");
+    let run = |args: &[&str]| std::process::Command::new(bin).args(args).output().unwrap();
+    let base = [
+        "uniaxial",
+        "--eta",
+        "0.05",
+        "--eps-star",
+        "0.3",
+        "--reduced",
+        "0.5",
+        "--json",
+    ];
+    let free = run(&[&base[..], &["--dim", "3"]].concat());
+    let held = run(&[&base[..], &["--dim", "3", "--lateral", "held"]].concat());
+    assert!(free.status.success() && held.status.success());
+    let f: serde_json::Value = serde_json::from_slice(&free.stdout).unwrap();
+    let h: serde_json::Value = serde_json::from_slice(&held.stdout).unwrap();
+    for k in f.as_object().unwrap().keys() {
+        assert!(h.get(k).is_some(), "held output lacks {k}");
+    }
+    for k in ["lambda_y", "sigma_yy", "dsigma_yy"] {
+        assert!(h.get(k).is_some(), "{k}");
+    }
+    let two = run(&[&base[..], &["--lateral", "held"]].concat());
+    assert!(!two.status.success());
+    let err = String::from_utf8_lossy(&two.stderr);
+    assert!(
+        err.contains("two dimensions") && err.contains("extension"),
+        "{err}"
+    );
+}
