@@ -38,6 +38,7 @@ mod near_lock;
 mod orientation;
 mod series;
 mod small_strain;
+mod sphere_small_strain;
 
 use crate::error::FiberError;
 use crate::kernel::stress::Kernel;
@@ -83,7 +84,7 @@ macro_rules! topic {
     };
 }
 
-const TOPICS: [Topic; 14] = [
+const TOPICS: [Topic; 15] = [
     topic!(
         "orientation",
         "Deformed orientation density P(at) and the nematic tensor Q, order S (eq:Palpha, eq:Q2D, eq:S2D)",
@@ -154,11 +155,16 @@ const TOPICS: [Topic; 14] = [
         "Small-stretch Taylor series of nu, lx, rho, E_zz to order 6",
         series
     ),
+    topic!(
+        "sphere-small-strain",
+        "Three dimensions: the crossover cone's quintic, nu_c, E0_zz, the material-linear limit, eta laws",
+        sphere_small_strain
+    ),
 ];
 
 /// The message of the error for an unknown topic (it lists the topics).
 const UNKNOWN_TOPIC: &str = "unknown derivation topic; the topics are orientation, density, \
-     crossover, small-strain, e0-zz, linear-moduli, energy, kernels, lock, far-field, cell-ode, eta-laws, near-lock, series";
+     crossover, small-strain, e0-zz, linear-moduli, energy, kernels, lock, far-field, cell-ode, eta-laws, near-lock, series, sphere-small-strain";
 
 /// The derivation topics, in the order of the documentation index.
 ///
