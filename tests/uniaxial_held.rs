@@ -158,7 +158,7 @@ fn sweep_and_refusals() {
     ));
     let opts = SweepOptions {
         points: 3,
-        max_strain: None,
+        max_strain: Some(0.24),
     };
     assert!(matches!(
         model.sweep_held(Dim::Two, &opts),
