@@ -320,7 +320,7 @@ fn fixed_orders(
         } else {
             return None;
         };
-        if !(need <= 64.0) {
+        if need.is_nan() || need > 64.0 {
             return None;
         }
         orders[k] = GL_ORDERS
@@ -827,7 +827,8 @@ pub fn axisymmetric_scaled<L: FiberLaw, D: Number>(
     sa: D,
     st: D,
 ) -> Result<[D; 2], FiberError> {
-    if !(sa.re() * st.re() < 0.0) {
+    let sign = sa.re() * st.re();
+    if sign.is_nan() || sign >= 0.0 {
         return Err(FiberError::OutOfRange {
             name: "scaled strains",
             range: "axial and transverse of opposite signs",
