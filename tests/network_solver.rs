@@ -533,7 +533,10 @@ fn connectivity_12_follows_the_affine_model_at_low_stretch_and_the_gap_closes_wi
                 if z == 12.0 {
                     for st in &sweep.steps {
                         let off = st.lambda_x / st.affine.lambda_x - 1.0;
-                        assert!(off.abs() < 0.02, "z 12 seed {seed}: lambda_x off by {off:e}");
+                        assert!(
+                            off.abs() < 0.02,
+                            "z 12 seed {seed}: lambda_x off by {off:e}"
+                        );
                     }
                 }
                 let s = sweep.steps.last().unwrap();
@@ -554,7 +557,12 @@ fn connectivity_12_follows_the_affine_model_at_low_stretch_and_the_gap_closes_wi
     };
     for w in gammas.windows(2) {
         let (d, e) = drop(w[0], w[1]);
-        assert!(d > 2.0 * e, "Gamma does not fall from z = {} to {}: {d:.4} +- {e:.4}", w[0].0, w[1].0);
+        assert!(
+            d > 2.0 * e,
+            "Gamma does not fall from z = {} to {}: {d:.4} +- {e:.4}",
+            w[0].0,
+            w[1].0
+        );
     }
     for (i, w) in k_gaps[1..].windows(2).enumerate() {
         let (d, e) = drop(w[0], w[1]);

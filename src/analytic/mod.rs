@@ -12,6 +12,7 @@
 //! * [`sphere_far_field`]: the spherical cell's far-field exponent `n3(eta)` (a septic in
 //!   `cos alpha0`), its cone, decay laws, eta laws; the 3D lock.
 //! * [`sphere_limits`]: every 3D limit of one law (`fibernet limits --dim 3`).
+//! * [`sphere_eta_laws`]: the 3D material-linear constants and the `eta -> 0`, `eta -> 1` laws.
 
 pub mod eta_laws;
 pub mod far_field;
@@ -21,3 +22,4 @@ pub mod small_strain;
 pub mod sphere;
 pub mod sphere_far_field;
 pub mod sphere_limits;
+pub mod sphere_eta_laws;

@@ -217,10 +217,11 @@ pub fn minimize_reusing<L: FiberLaw>(
         }
         // Every free force below the tolerance, or below its own rounding level where that is
         // larger (tiny strains; components along very stiff fibers).
-        let resolved = resolved(sys, net, law, x, &ev, opts.tolerance).map_err(|e| NewtonFailure {
-            reason: e.to_string(),
-            residual,
-        })?;
+        let resolved =
+            resolved(sys, net, law, x, &ev, opts.tolerance).map_err(|e| NewtonFailure {
+                reason: e.to_string(),
+                residual,
+            })?;
         let fail = |reason: String| NewtonFailure { reason, residual };
         let report = |regularized, factorizations| NewtonReport {
             iterations: it,

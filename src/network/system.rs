@@ -86,7 +86,8 @@ const FORCE_NOISE: f64 = 16.0 * f64::EPSILON;
 
 /// `max_i max(|x_i|, |y_i|)`.
 fn max_coordinate(x: &[[f64; 2]]) -> f64 {
-    x.iter().fold(0.0_f64, |m, p| m.max(p[0].abs()).max(p[1].abs()))
+    x.iter()
+        .fold(0.0_f64, |m, p| m.max(p[0].abs()).max(p[1].abs()))
 }
 
 /// The (row, column) pairs of the upper triangle of a 4 x 4 block, in slot order.

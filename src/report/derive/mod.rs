@@ -39,6 +39,7 @@ mod orientation;
 mod series;
 mod small_strain;
 mod sphere_cell;
+mod sphere_small_strain;
 
 use crate::error::FiberError;
 use crate::kernel::stress::Kernel;
@@ -84,7 +85,7 @@ macro_rules! topic {
     };
 }
 
-const TOPICS: [Topic; 15] = [
+const TOPICS: [Topic; 16] = [
     topic!(
         "orientation",
         "Deformed orientation density P(at) and the nematic tensor Q, order S (eq:Palpha, eq:Q2D, eq:S2D)",
@@ -160,11 +161,16 @@ const TOPICS: [Topic; 15] = [
         "The spherical cell: its ODE, the far-field septic for n3(eta), decay and eta laws",
         sphere_cell
     ),
+    topic!(
+        "sphere-small-strain",
+        "Three dimensions: the crossover cone's quintic, nu_c, E0_zz, the material-linear limit, eta laws",
+        sphere_small_strain
+    ),
 ];
 
 /// The message of the error for an unknown topic (it lists the topics).
 const UNKNOWN_TOPIC: &str = "unknown derivation topic; the topics are orientation, density, \
-     crossover, small-strain, e0-zz, linear-moduli, energy, kernels, lock, far-field, cell-ode, eta-laws, near-lock, series, sphere-cell";
+     crossover, small-strain, e0-zz, linear-moduli, energy, kernels, lock, far-field, cell-ode, eta-laws, near-lock, series, sphere-cell, sphere-small-strain";
 
 /// The derivation topics, in the order of the documentation index.
 ///
