@@ -20,6 +20,6 @@ pub mod limits;
 pub mod lock;
 pub mod small_strain;
 pub mod sphere;
+pub mod sphere_eta_laws;
 pub mod sphere_far_field;
 pub mod sphere_limits;
-pub mod sphere_eta_laws;
