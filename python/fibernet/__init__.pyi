@@ -7,6 +7,7 @@ from ._core import CellPoint as CellPoint
 from ._core import FarFieldCurve as FarFieldCurve
 from ._core import FiberError as FiberError
 from ._core import Figure as Figure
+from ._core import HeldPoint as HeldPoint
 from ._core import Limits as Limits
 from ._core import LinearLaw as LinearLaw
 from ._core import Model as Model

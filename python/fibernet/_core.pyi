@@ -149,6 +149,34 @@ class UniaxialPoint(_Record[T]):
     dln_lambda_x: T
     def __init__(self, *values: Any) -> None: ...
 
+class HeldPoint(_Record[T]):
+    """Stretch thinning in 3D: the keys of UniaxialPoint and lambda_y, sigma_yy, dsigma_yy."""
+
+    stretch: T
+    reduced: T | None
+    lambda_x: T
+    ln_lambda_x: T
+    k: T
+    ln_k: T
+    nu: T
+    s: T
+    rho: T
+    ln_rho: T
+    fb: T
+    alpha0: T
+    sigma_zz: T
+    ln_sigma_zz: T
+    e_zz: T
+    ln_e_zz: T
+    e_tangent: T
+    ln_e_tangent: T
+    strain: T
+    dln_lambda_x: T
+    lambda_y: T
+    sigma_yy: T
+    dsigma_yy: T
+    def __init__(self, *values: Any) -> None: ...
+
 class Limits(_Record[T]):
     eta: T
     eps_star: T | None
@@ -326,7 +354,8 @@ class Model:
         reduced: float | None = None,
         strain: float | None = None,
         dim: Dim = 2,
-    ) -> UniaxialPoint[float]: ...
+        lateral: Literal["free", "held"] = "free",
+    ) -> UniaxialPoint[float] | HeldPoint[float]: ...
     @overload
     def uniaxial(
         self,
@@ -334,10 +363,15 @@ class Model:
         reduced: ArrayLike | None = None,
         strain: ArrayLike | None = None,
         dim: Dim = 2,
-    ) -> UniaxialPoint[F64]: ...
+        lateral: Literal["free", "held"] = "free",
+    ) -> UniaxialPoint[F64] | HeldPoint[F64]: ...
     def sweep(
-        self, n: int = 100, max_strain: float | None = None, dim: Dim = 2
-    ) -> UniaxialPoint[F64]: ...
+        self,
+        n: int = 100,
+        max_strain: float | None = None,
+        dim: Dim = 2,
+        lateral: Literal["free", "held"] = "free",
+    ) -> UniaxialPoint[F64] | HeldPoint[F64]: ...
     def stress_state(self, f: ArrayLike) -> StressState: ...
     def shear(self, gamma: ArrayLike, dim: Dim = 2) -> RheometerPoint: ...
     def extension(self, gamma: ArrayLike, dim: Dim = 2) -> RheometerPoint: ...
@@ -373,7 +407,7 @@ class Model:
     def limits(self, dim: Literal[2] = 2) -> Limits[float]: ...
     @overload
     def limits(self, dim: Literal[3]) -> SphereLimits: ...
-    def series(self, order: int = 6) -> SmallStretchSeries: ...
+    def series(self, order: int = 6, dim: Dim = 2) -> SmallStretchSeries: ...
     def far_field(self) -> FarFieldCurve[float]: ...
     def near_lock(self) -> NearLock: ...
     def derive(self, topic: str) -> str: ...

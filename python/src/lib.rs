@@ -159,6 +159,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<model::PyModel>()?;
     m.add_class::<model::PyCell>()?;
     m.add_class::<records::UniaxialPoint>()?;
+    m.add_class::<records::HeldPoint>()?;
     m.add_class::<records::Limits>()?;
     m.add_class::<records::FarFieldCurve>()?;
     m.add_class::<records::NearLock>()?;

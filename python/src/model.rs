@@ -4,8 +4,8 @@ use crate::arrays::{broadcast, float, matrices, opt, out};
 use crate::errors::{IntoPy, argument, detached};
 use crate::laws::{extract_law, law_object, paper_family, py_float, saenopy_repr};
 use crate::records::{
-    CellCurve, CellFields, CellPoint, CurvePoint, FarFieldCurve, Limits, NearLock, RheometerPoint,
-    SmallStretchSeries, SphereCellFields, SphereLimits, StressState, UniaxialPoint,
+    CellCurve, CellFields, CellPoint, CurvePoint, FarFieldCurve, HeldPoint, Limits, NearLock,
+    RheometerPoint, SmallStretchSeries, SphereCellFields, SphereLimits, StressState, UniaxialPoint,
 };
 use fibernet::{
     AnyLaw, CellLoad, CellOptions, Dim, Kernel, Law, Model, Outer, PaperLaw, Rheometer, Stretch,
@@ -40,6 +40,17 @@ pub fn parse_dim(dim: u32) -> PyResult<Dim> {
         3 => Ok(Dim::Three),
         other => Err(argument(format!(
             "invalid value '{other}' for 'dim' [possible values: 2, 3]"
+        ))),
+    }
+}
+
+/// Whether the lateral direction `y` is held (`"held"`) or free (`"free"`).
+fn parse_lateral(lateral: &str) -> PyResult<bool> {
+    match lateral {
+        "free" => Ok(false),
+        "held" => Ok(true),
+        other => Err(argument(format!(
+            "invalid value '{other}' for 'lateral' [possible values: free, held]"
         ))),
     }
 }
@@ -121,8 +132,10 @@ impl PyModel {
     /// `UniaxialPoint` of arrays of its shape (each point solved on its own). `dim=3`: fiber
     /// directions on the sphere, both lateral stretches free and equal (`lx = ly` from
     /// `sigma_xx = 0`), `s` then `S3 = <P2(cos theta)>` and `rho/rho0 = 1/(lz lx^2)`, as
-    /// `fibernet uniaxial --dim 3`.
-    #[pyo3(signature = (stretch = None, reduced = None, strain = None, dim = 2))]
+    /// `fibernet uniaxial --dim 3`. `lateral="held"` (3D): stretch thinning, `y` held at stretch
+    /// 1 and `x` free, as `--lateral held`; it returns a `HeldPoint` (the same keys and
+    /// `lambda_y`, `sigma_yy`, `dsigma_yy`).
+    #[pyo3(signature = (stretch = None, reduced = None, strain = None, dim = 2, lateral = "free"))]
     fn uniaxial(
         &self,
         py: Python<'_>,
@@ -130,8 +143,10 @@ impl PyModel {
         reduced: Option<&Bound<'_, PyAny>>,
         strain: Option<&Bound<'_, PyAny>>,
         dim: u32,
-    ) -> PyResult<UniaxialPoint> {
+        lateral: &str,
+    ) -> PyResult<Py<PyAny>> {
         let dim = parse_dim(dim)?;
+        let held = parse_lateral(lateral)?;
         let (name, obj, make): (&str, _, fn(f64) -> Stretch) = match (stretch, reduced, strain) {
             (Some(o), None, None) => ("stretch", o, Stretch::Axial),
             (None, Some(o), None) => ("reduced", o, Stretch::Reduced),
@@ -145,15 +160,26 @@ impl PyModel {
         let b = broadcast(&[(name, obj)])?;
         let m = self.inner;
         let col = &b.columns[0];
+        if held {
+            let pts = detached(py, || {
+                col.iter()
+                    .map(|&x| m.uniaxial_held(dim, make(x)))
+                    .collect::<Result<Vec<_>, _>>()
+            })?;
+            return Ok(match &b.shape {
+                None => Py::new(py, HeldPoint::of(py, &pts[0]))?.into_any(),
+                Some(s) => Py::new(py, HeldPoint::of_many(py, s, &pts)?)?.into_any(),
+            });
+        }
         let pts = detached(py, || {
             col.iter()
                 .map(|&x| m.uniaxial_in(dim, make(x)))
                 .collect::<Result<Vec<_>, _>>()
         })?;
-        match &b.shape {
-            None => Ok(UniaxialPoint::of(py, &pts[0])),
-            Some(s) => UniaxialPoint::of_many(py, s, &pts),
-        }
+        Ok(match &b.shape {
+            None => Py::new(py, UniaxialPoint::of(py, &pts[0]))?.into_any(),
+            Some(s) => Py::new(py, UniaxialPoint::of_many(py, s, &pts)?)?.into_any(),
+        })
     }
 
     /// The stress of the deformation gradient `F` (a 2 x 2 or 3 x 3 matrix, nested sequence or
@@ -249,16 +275,20 @@ impl PyModel {
     /// A uniaxial sweep of `n` points from small stretch to the lock, as `fibernet uniaxial
     /// --sweep n`: `lz - 1 = scale X_i`, `X_i = sin^2(pi (i - 1/2)/(2 n))` (denser near both
     /// ends), `scale = max_strain` or `eps*`. Each point continues from the previous one. Returns a
-    /// `UniaxialPoint` of 1-d arrays of length `n`. `dim=3` as in `uniaxial`.
-    #[pyo3(signature = (n = 100, max_strain = None, dim = 2))]
+    /// `UniaxialPoint` of 1-d arrays of length `n`. `dim=3` and `lateral="held"` as in
+    /// `uniaxial` (held: a `HeldPoint` of arrays; slow close to the lock, so a `max_strain`
+    /// below `0.9 eps*` is advised).
+    #[pyo3(signature = (n = 100, max_strain = None, dim = 2, lateral = "free"))]
     fn sweep(
         &self,
         py: Python<'_>,
         n: usize,
         max_strain: Option<f64>,
         dim: u32,
-    ) -> PyResult<UniaxialPoint> {
+        lateral: &str,
+    ) -> PyResult<Py<PyAny>> {
         let dim = parse_dim(dim)?;
+        let held = parse_lateral(lateral)?;
         if max_strain.is_none() && self.inner.law().eps_star().is_infinite() {
             // The command line's own check (its message), before the library's.
             return Err(argument(
@@ -270,8 +300,12 @@ impl PyModel {
             points: n,
             max_strain: max_strain.or(Some(m.law().eps_star())),
         };
+        if held {
+            let pts = detached(py, || m.sweep_held(dim, &opts))?;
+            return Ok(Py::new(py, HeldPoint::of_many(py, &[pts.len()], &pts)?)?.into_any());
+        }
         let pts = detached(py, || m.sweep_in(dim, &opts))?;
-        UniaxialPoint::of_many(py, &[pts.len()], &pts)
+        Ok(Py::new(py, UniaxialPoint::of_many(py, &[pts.len()], &pts)?)?.into_any())
     }
 
     /// The contracting cell of radius `Rc` in a sheet: the radial map `r(R)` solves
@@ -389,11 +423,13 @@ impl PyModel {
     }
 
     /// The small-stretch series of `nu`, `lambda_x`, `rho/rho0` and `E_zz` about `lz = 1` to
-    /// `order` (1..24), by Newton's method on truncated Taylor series.
-    #[pyo3(signature = (order = 6))]
-    fn series(&self, py: Python<'_>, order: usize) -> PyResult<SmallStretchSeries> {
+    /// `order` (1..24), by Newton's method on truncated Taylor series; `dim=3`: 3D uniaxial
+    /// stretch with both lateral directions free (`fibernet series --dim 3`).
+    #[pyo3(signature = (order = 6, dim = 2))]
+    fn series(&self, py: Python<'_>, order: usize, dim: u32) -> PyResult<SmallStretchSeries> {
+        let dim = parse_dim(dim)?;
         let m = self.inner;
-        let s = detached(py, || m.series(order))?;
+        let s = detached(py, || m.series_in(dim, order))?;
         Ok(SmallStretchSeries::of(py, &s))
     }
 

@@ -197,6 +197,73 @@ record_from! { UniaxialPoint for fibernet::UniaxialPoint {
 }}
 
 record_class! {
+    /// Stretch thinning in 3D (`Model.uniaxial(dim=3, lateral="held")`, as `fibernet uniaxial
+    /// --dim 3 --lateral held`): `F = diag(lx, 1, lz)` with `y` held at stretch 1 and `lx` from
+    /// `sigma_xx = 0`. The keys of `UniaxialPoint` (`nu = (1 - lx)/(lz - 1)`, `rho = 1/(lz lx)`,
+    /// `s` the order `S3` about the stretch axis, `alpha0` the half-angle of the taut wedge about
+    /// the held axis, `fb = 1 - 2 alpha0/pi`) and the stress that holds `y`.
+    HeldPoint {
+        /// Axial stretch `lz`.
+        stretch,
+        /// Reduced stretch `X = (lz - 1)/eps*` (`None` without a lock).
+        reduced,
+        /// Free lateral stretch `lx`.
+        lambda_x,
+        /// `ln lx`.
+        ln_lambda_x,
+        /// Anisotropy `k = lz/lx`.
+        k,
+        /// `ln k`.
+        ln_k,
+        /// Poisson ratio `(1 - lx)/(lz - 1)`.
+        nu,
+        /// Order parameter `S3`.
+        s,
+        /// Density ratio `1/(lz lx)`.
+        rho,
+        /// `ln(rho/rho0)`.
+        ln_rho,
+        /// Buckled fraction.
+        fb,
+        /// Half-angle of the taut wedge about the held axis.
+        alpha0,
+        /// Axial Cauchy stress `sigma_zz`.
+        sigma_zz,
+        /// `ln sigma_zz`.
+        ln_sigma_zz,
+        /// Secant modulus.
+        e_zz,
+        /// `ln E_zz`.
+        ln_e_zz,
+        /// Tangent modulus along the path.
+        e_tangent,
+        /// `ln(e_tangent)`.
+        ln_e_tangent,
+        /// Axial strain `lz - 1`.
+        strain,
+        /// Path derivative `d ln lx / d lz`.
+        dln_lambda_x,
+        /// The held stretch, 1.
+        lambda_y,
+        /// The Cauchy stress `sigma_yy` that holds `y`.
+        sigma_yy,
+        /// Its tangent `d sigma_yy / d lz` along the path.
+        dsigma_yy,
+    }
+}
+
+record_from! { HeldPoint for fibernet::problems::uniaxial_sphere::HeldPoint {
+    stretch: |p| p.point.stretch, reduced: |p| p.point.reduced, lambda_x: |p| p.point.lambda_x,
+    ln_lambda_x: |p| p.point.ln_lambda_x, k: |p| p.point.k, ln_k: |p| p.point.ln_k,
+    nu: |p| p.point.nu, s: |p| p.point.s, rho: |p| p.point.rho, ln_rho: |p| p.point.ln_rho,
+    fb: |p| p.point.fb, alpha0: |p| p.point.alpha0, sigma_zz: |p| p.point.sigma_zz,
+    ln_sigma_zz: |p| p.point.ln_sigma_zz, e_zz: |p| p.point.e_zz, ln_e_zz: |p| p.point.ln_e_zz,
+    e_tangent: |p| p.point.e_tangent, ln_e_tangent: |p| p.point.ln_e_tangent,
+    strain: |p| p.point.strain, dln_lambda_x: |p| p.point.dln_lambda_x,
+    lambda_y: |p| p.lambda_y, sigma_yy: |p| p.sigma_yy, dsigma_yy: |p| p.dsigma_yy,
+}}
+
+record_class! {
     /// The closed-form and asymptotic limits of one law (or, from `fibernet.limits` with arrays,
     /// of many).
     ///

@@ -203,7 +203,7 @@ def test_topics_match_list():
     assert listed == list(fibernet.topics())
     for line in out.splitlines():
         name = line.split()[0]
-        assert line[14:].strip() == fibernet.topics()[name].strip()
+        assert line[len(name) :].strip() == fibernet.topics()[name].strip()
 
 
 def test_figures(tmp_path):

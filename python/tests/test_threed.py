@@ -233,3 +233,48 @@ def test_spherical_cell_equals_the_cli(flags, kwargs):
     assert again.dim == 3 and again.traction == cell.traction
     at = cell.fields_at([1.5, 2.0])
     assert isinstance(at, fibernet.SphereCellFields) and at.s3.shape == (2,)
+
+
+@pytest.mark.parametrize("reduced", ["0.3", "0.8"])
+def test_stretch_thinning_equals_the_cli(reduced):
+    flags = ["--eta", "0.05", "--eps-star", "0.3", "--dim", "3", "--lateral", "held"]
+    ref = cli_json("uniaxial", *flags, "--reduced", reduced)
+    model = fibernet.Model(fibernet.PaperLaw(0.05, 0.3))
+    got = model.uniaxial(reduced=float(reduced), dim=3, lateral="held")
+    assert isinstance(got, fibernet.HeldPoint) and got.lambda_y == 1.0
+    assert set(ref) == set(got.keys())
+    assert_same_record(ref, got)
+    many = model.uniaxial(reduced=[float(reduced)], dim=3, lateral="held")
+    assert many.sigma_yy.shape == (1,) and many.sigma_yy[0] == got.sigma_yy
+
+
+def test_stretch_thinning_sweep_equals_the_cli():
+    flags = ["--eta", "0.05", "--eps-star", "0.3", "--dim", "3", "--lateral", "held"]
+    ref = cli_json("uniaxial", *flags, "--sweep", "4", "--max-strain", "0.2")
+    got = fibernet.Model(fibernet.PaperLaw(0.05, 0.3)).sweep(4, max_strain=0.2, dim=3, lateral="held")
+    points = ref["points"]
+    assert len(points) == 4 and got.sigma_yy.shape == (4,)
+    for i, p in enumerate(points):
+        for key, value in p.items():
+            assert same(value, getattr(got, key)[i]), (key, i)
+
+
+@pytest.mark.parametrize("flags,law", [
+    (["--eta", "0.05", "--eps-star", "0.3"], lambda: fibernet.PaperLaw(0.05, 0.3)),
+    (["--law", "linear"], lambda: fibernet.LinearLaw()),
+])
+def test_series_3d_equals_the_cli(flags, law):
+    ref = cli_json("series", *flags, "--dim", "3", "--order", "5")
+    got = fibernet.Model(law()).series(5, dim=3)
+    for key in ("nu", "lambda_x", "rho", "e_zz"):
+        assert_same_nested(ref[key], getattr(got, key))
+
+
+def test_held_refusals():
+    model = fibernet.Model(fibernet.PaperLaw(0.05, 0.3))
+    message = cli_error("uniaxial", "--eta", "0.05", "--eps-star", "0.3", "--lateral", "held", "--reduced", "0.5")
+    with pytest.raises(fibernet.FiberError) as e:
+        model.uniaxial(reduced=0.5, lateral="held")
+    assert str(e.value) == message
+    with pytest.raises(fibernet.FiberError, match="possible values: free, held"):
+        model.uniaxial(reduced=0.5, dim=3, lateral="fixed")

@@ -493,8 +493,12 @@ fn dispatch(cli: Cli, out: &mut String) -> Result<(), UserError> {
         Command::Derive { topic, list, law } => {
             let names: Vec<&str> = fibernet::report::derive::topics().map(|t| t.name).collect();
             if list {
+                let width = fibernet::report::derive::topics()
+                    .map(|t| t.name.len())
+                    .max()
+                    .unwrap_or(0);
                 for t in fibernet::report::derive::topics() {
-                    out.push_str(&format!("{:<18} {}\n", t.name, t.title));
+                    out.push_str(&format!("{:<width$} {}\n", t.name, t.title));
                 }
                 return Ok(());
             }
