@@ -384,6 +384,15 @@ class Model:
         bins: int = 18,
         positions: bool = False,
     ) -> dict[str, Any]: ...
+    def network_cell(
+        self,
+        network: Network,
+        contraction: float,
+        steps: int = 10,
+        bins: int = 12,
+        radius: float | None = None,
+        positions: bool = False,
+    ) -> dict[str, Any]: ...
     def cell(
         self,
         contraction: float | None = None,

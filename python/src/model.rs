@@ -272,6 +272,42 @@ impl PyModel {
         crate::network::network_uniaxial(py, model, network, max, steps, bins, positions)
     }
 
+    /// The contracting cell in the discrete annulus `network` (groups `inner`/`outer`), as
+    /// `fibernet network cell --network FILE --json`: `steps` equal load steps of the inner
+    /// rim's nodes to `(1 - contraction) X` (outer rim fixed), Newton to `1e-10` of the largest
+    /// tension at each. Returns a dict with the command line's keys: `profile` and `continuum`
+    /// (dicts of float64 arrays over `bins` annular bins: `r`, `u`, `k`, `s`, `rho`, `fb`,
+    /// `gamma`, ...; the continuum is the bounded disc of this model at the rims' attachment
+    /// radii), `steps` (per-step dicts: `squeezed` fibers below strain -0.9, the solver report,
+    /// `positions` as `(n, 2)` arrays with `positions=True`), `cell_radius`, `outer`, ...
+    /// `radius` is the nominal inner radius (default: fitted to the inner rim's nodes).
+    #[pyo3(signature = (network, contraction, steps = 10, bins = 12, radius = None, positions = false))]
+    #[allow(clippy::too_many_arguments)]
+    fn network_cell<'py>(
+        &self,
+        py: Python<'py>,
+        network: &crate::network::PyNetwork,
+        contraction: f64,
+        steps: usize,
+        bins: usize,
+        radius: Option<f64>,
+        positions: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let model = Model::new(paper_family(*self.inner.law())?)
+            .py()?
+            .with_kernel(self.inner.kernel());
+        crate::network::network_cell(
+            py,
+            model,
+            network,
+            contraction,
+            steps,
+            bins,
+            radius,
+            positions,
+        )
+    }
+
     /// A uniaxial sweep of `n` points from small stretch to the lock, as `fibernet uniaxial
     /// --sweep n`: `lz - 1 = scale X_i`, `X_i = sin^2(pi (i - 1/2)/(2 n))` (denser near both
     /// ends), `scale = max_strain` or `eps*`. Each point continues from the previous one. Returns a

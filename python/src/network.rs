@@ -360,3 +360,52 @@ pub fn network_uniaxial<'py>(
     }
     Ok(doc)
 }
+
+/// The contracting cell in the annulus network `net` with `model` (see `Model.network_cell`).
+#[allow(clippy::too_many_arguments)]
+pub fn network_cell<'py>(
+    py: Python<'py>,
+    model: Model,
+    net: &PyNetwork,
+    contraction: f64,
+    steps: usize,
+    bins: usize,
+    radius: Option<f64>,
+    positions: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    let mut opts = fibernet::network::NetworkCellOptions::new(contraction, steps);
+    opts.bins = bins;
+    opts.radius = radius;
+    opts.positions = positions;
+    let net = &net.inner;
+    let run = detached(py, || model.network_cell(net, &opts, |_, _| {}))?;
+    let value = serde_json::to_value(&run).map_err(|e| argument(e.to_string()))?;
+    let text = serde_json::to_string(&value).map_err(|e| argument(e.to_string()))?;
+    let doc = json_to_py(py, &text)?.cast_into::<PyDict>()?;
+    // The profiles as float64 arrays (JSON null: NaN).
+    for key in ["profile", "continuum"] {
+        if let Some(Value::Object(cols)) = value.get(key) {
+            let d = PyDict::new(py);
+            for (k, v) in cols {
+                if let Value::Array(xs) = v {
+                    let c: Vec<f64> = xs.iter().map(|x| x.as_f64().unwrap_or(f64::NAN)).collect();
+                    d.set_item(k, vector(py, c))?;
+                }
+            }
+            doc.set_item(key, d)?;
+        }
+    }
+    let step_dicts = doc
+        .get_item("steps")?
+        .ok_or_else(|| argument("internal error: no steps"))?;
+    for (i, st) in run.steps.iter().enumerate() {
+        if let Some(p) = &st.positions {
+            let v: Vec<f64> = p.iter().flatten().copied().collect();
+            let a = Array2::from_shape_vec((p.len(), 2), v).map_err(|e| argument(e.to_string()))?;
+            step_dicts
+                .get_item(i)?
+                .set_item("positions", a.into_pyarray(py))?;
+        }
+    }
+    Ok(doc)
+}

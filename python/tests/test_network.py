@@ -134,3 +134,32 @@ def test_network_uniaxial_errors_and_export(tmp_path):
     assert rc == 0, err
     title = "fibernet network uniaxial, lz = " + repr(sweep["steps"][-1]["stretch"])
     assert net.to_vtk(model.law, pos, title) == vtk_cli.read_text()
+
+
+def test_network_cell_matches_the_cli(tmp_path):
+    path = tmp_path / "annulus.json"
+    fibernet.generate(geometry="annulus", inner=2.0, outer=10.0, z=8.0, seed=3).write(path)
+    ref = cli_json(
+        "network", "cell", "--network", path, "--eta", 0.05, "--eps-star", 0.3,
+        "--contraction", 0.1, "--steps", 2, "--bins", 4,
+    )
+    model = fibernet.Model(fibernet.PaperLaw(0.05, 0.3))
+    got = model.network_cell(fibernet.read_network(path), 0.1, steps=2, bins=4)
+    assert set(got) == set(ref)
+    assert got["steps"] == ref["steps"]
+    for key in set(ref) - {"steps", "profile", "continuum"}:
+        assert got[key] == ref[key], key
+    for key in ["profile", "continuum"]:
+        assert set(got[key]) == set(ref[key])
+        for col, values in ref[key].items():
+            a = got[key][col]
+            assert a.dtype == np.float64 and a.shape == (4,)
+            for r, g in zip(values, a):
+                assert (r is None and math.isnan(g)) or float(r).hex() == float(g).hex(), (key, col)
+    with_pos = model.network_cell(fibernet.read_network(path), 0.1, steps=1, bins=4, positions=True)
+    assert with_pos["steps"][-1]["positions"].shape[1] == 2
+    with pytest.raises(fibernet.FiberError):
+        model.network_cell(fibernet.read_network(path), 1.5)
+    saen = fibernet.Model(fibernet.SaenopyLaw(1.0))
+    with pytest.raises(fibernet.FiberError, match="not available for this command"):
+        saen.network_cell(fibernet.read_network(path), 0.1)
