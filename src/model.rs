@@ -201,17 +201,7 @@ impl<L: FiberLaw + Clone> Model<L> {
         if dim == Dim::Two {
             return self.sweep(opts);
         }
-        let scale = match (opts.max_strain, self.law.lock_strain()) {
-            (Some(s), _) => s,
-            (None, Some(es)) => es,
-            (None, None) => {
-                return Err(FiberError::OutOfRange {
-                    name: "max_strain",
-                    range: "(0, inf) (required for a law without a lock)",
-                    value: f64::NAN,
-                });
-            }
-        };
+        let scale = sweep_scale(opts, &self.law)?;
         sweep_uniaxial_sphere(&self.law, self.kernel, opts.points, scale)?
             .into_iter()
             .map(check_point)
@@ -235,17 +225,7 @@ impl<L: FiberLaw + Clone> Model<L> {
     /// As [`Model::uniaxial_held`] and [`Model::sweep_in`].
     pub fn sweep_held(&self, dim: Dim, opts: &SweepOptions) -> Result<Vec<HeldPoint>, FiberError> {
         held_dim(dim)?;
-        let scale = match (opts.max_strain, self.law.lock_strain()) {
-            (Some(s), _) => s,
-            (None, Some(es)) => es,
-            (None, None) => {
-                return Err(FiberError::OutOfRange {
-                    name: "max_strain",
-                    range: "(0, inf) (required for a law without a lock)",
-                    value: f64::NAN,
-                });
-            }
-        };
+        let scale = sweep_scale(opts, &self.law)?;
         sweep_held_sphere(&self.law, self.kernel, opts.points, scale)?
             .into_iter()
             .map(check_held)
@@ -279,17 +259,7 @@ impl<L: FiberLaw + Clone> Model<L> {
         opts: &SweepOptions,
         progress: impl FnMut(usize, usize),
     ) -> Result<Vec<UniaxialPoint>, FiberError> {
-        let scale = match (opts.max_strain, self.law.lock_strain()) {
-            (Some(s), _) => s,
-            (None, Some(es)) => es,
-            (None, None) => {
-                return Err(FiberError::OutOfRange {
-                    name: "max_strain",
-                    range: "(0, inf) (required for a law without a lock)",
-                    value: f64::NAN,
-                });
-            }
-        };
+        let scale = sweep_scale(opts, &self.law)?;
         let pts =
             sweep_uniaxial_with_progress(&self.law, self.kernel, opts.points, scale, progress)?;
         pts.into_iter().map(check_point).collect()
@@ -561,6 +531,19 @@ fn check_point(p: UniaxialPoint) -> Result<UniaxialPoint, FiberError> {
     not_nan(p.fb, "the buckled fraction")?;
     not_nan(p.dln_lambda_x, "the path tangent")?;
     Ok(p)
+}
+
+/// The strain scale of a 3D sweep: `max_strain`, else the lock strain.
+fn sweep_scale<L: FiberLaw>(opts: &SweepOptions, law: &L) -> Result<f64, FiberError> {
+    match (opts.max_strain, law.lock_strain()) {
+        (Some(s), _) => Ok(s),
+        (None, Some(es)) => Ok(es),
+        (None, None) => Err(FiberError::OutOfRange {
+            name: "max_strain",
+            range: "(0, inf) (required for a law without a lock)",
+            value: f64::NAN,
+        }),
+    }
 }
 
 fn held_dim(dim: Dim) -> Result<(), FiberError> {

@@ -321,15 +321,7 @@ pub fn network_uniaxial<'py>(
     let step_dicts = doc
         .get_item("steps")?
         .ok_or_else(|| argument("internal error: no steps"))?;
-    for (i, st) in sweep.steps.iter().enumerate() {
-        if let Some(p) = &st.positions {
-            let v: Vec<f64> = p.iter().flatten().copied().collect();
-            let a = Array2::from_shape_vec((p.len(), 2), v).map_err(|e| argument(e.to_string()))?;
-            step_dicts
-                .get_item(i)?
-                .set_item("positions", a.into_pyarray(py))?;
-        }
-    }
+    set_positions(py, &step_dicts, sweep.steps.iter().map(|st| &st.positions))?;
     // Columns: every numeric key of a step (and of its `affine` object) as a float64 array.
     let rows = steps_json.as_array().cloned().unwrap_or_default();
     let column = |get: &dyn Fn(&Value) -> Option<&Value>| -> Option<Vec<f64>> {
@@ -398,8 +390,19 @@ pub fn network_cell<'py>(
     let step_dicts = doc
         .get_item("steps")?
         .ok_or_else(|| argument("internal error: no steps"))?;
-    for (i, st) in run.steps.iter().enumerate() {
-        if let Some(p) = &st.positions {
+    set_positions(py, &step_dicts, run.steps.iter().map(|st| &st.positions))?;
+    Ok(doc)
+}
+
+/// Each step's node positions (kept out of the JSON, as by the command line's separate file) as
+/// an `(n, 2)` array under `positions` of its step dict.
+fn set_positions<'a>(
+    py: Python<'_>,
+    step_dicts: &Bound<'_, PyAny>,
+    positions: impl Iterator<Item = &'a Option<Vec<[f64; 2]>>>,
+) -> PyResult<()> {
+    for (i, p) in positions.enumerate() {
+        if let Some(p) = p {
             let v: Vec<f64> = p.iter().flatten().copied().collect();
             let a = Array2::from_shape_vec((p.len(), 2), v).map_err(|e| argument(e.to_string()))?;
             step_dicts
@@ -407,5 +410,5 @@ pub fn network_cell<'py>(
                 .set_item("positions", a.into_pyarray(py))?;
         }
     }
-    Ok(doc)
+    Ok(())
 }

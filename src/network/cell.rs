@@ -622,7 +622,6 @@ pub fn network_cell<L: FiberLaw>(
         .and_then(|v| v.as_f64())
         .filter(|r| r.is_finite() && *r > 0.0);
     let rc = positive("radius", opts.radius, meta_inner.unwrap_or(r_cell))?;
-    let n = s.net.nodes().len();
     let reference: Vec<[f64; 2]> = s.net.nodes().to_vec();
     let c = s.centre;
     let mut x = reference.clone();
@@ -660,14 +659,7 @@ pub fn network_cell<L: FiberLaw>(
             let mut trial = match &history {
                 Some((prev, t_prev)) => {
                     let r = step / (t_now - t_prev);
-                    (0..n)
-                        .map(|i| {
-                            [
-                                x[i][0] + r * (x[i][0] - prev[i][0]),
-                                x[i][1] + r * (x[i][1] - prev[i][1]),
-                            ]
-                        })
-                        .collect::<Vec<_>>()
+                    super::solver::secant(&x, prev, r)
                 }
                 None => x.clone(),
             };

@@ -119,6 +119,15 @@ pub fn relative_residual(sys: &System, gradient: &[f64], max_tension: f64) -> f6
     }
 }
 
+/// The secant predictor of a load step: `x + r (x - prev)`, the last two solutions extrapolated
+/// by the ratio `r` of the new step to the last one (uniaxial and cell load stepping).
+pub fn secant(x: &[[f64; 2]], prev: &[[f64; 2]], r: f64) -> Vec<[f64; 2]> {
+    x.iter()
+        .zip(prev)
+        .map(|(a, b)| [a[0] + r * (a[0] - b[0]), a[1] + r * (a[1] - b[1])])
+        .collect()
+}
+
 /// Whether every free force is below `tolerance` times the largest tension, or below its own
 /// rounding level where that is larger. The per-component levels ([`System::force_noise`], a
 /// second pass over the fibers) are computed only when the largest free force is within their

@@ -540,7 +540,6 @@ pub fn network_uniaxial<L: FiberLaw>(
     // The last stretch, checked as the affine problem checks it.
     let last = solve_uniaxial(law, opts.kernel, opts.max)?.stretch;
     let s = setup(net)?;
-    let n = s.net.nodes().len();
     let reference: Vec<[f64; 2]> = s.net.nodes().to_vec();
     let mut x = reference.clone();
     let mut history: Option<(Vec<[f64; 2]>, f64)> = None; // previous state and its stretch
@@ -566,14 +565,7 @@ pub fn network_uniaxial<L: FiberLaw>(
             let mut trial = match &history {
                 Some((prev, lz_prev)) => {
                     let r = step / (lz_now - lz_prev);
-                    (0..n)
-                        .map(|i| {
-                            [
-                                x[i][0] + r * (x[i][0] - prev[i][0]),
-                                x[i][1] + r * (x[i][1] - prev[i][1]),
-                            ]
-                        })
-                        .collect::<Vec<_>>()
+                    super::solver::secant(&x, prev, r)
                 }
                 None => x.clone(),
             };
