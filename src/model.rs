@@ -24,7 +24,7 @@ use crate::asymptotic::series::{
 use crate::error::{FiberError, not_nan};
 use crate::kernel::Kernel;
 use crate::kernel::general::{
-    Dim, Rheometer, RheometerPoint, StressState, rheometer, stress_state,
+    Dim, Rheometer, RheometerPoint, StressState, piola_tangent, rheometer, stress_state,
 };
 use crate::kernel::stress::{Stress, stress};
 use crate::kinematics::Deformation;
@@ -158,6 +158,15 @@ impl<L: FiberLaw + Clone> Model<L> {
     /// As [`crate::kernel::general::stress_state`].
     pub fn stress_state(&self, f: &[Vec<f64>]) -> Result<StressState, FiberError> {
         stress_state(&self.law, self.kernel, f)
+    }
+
+    /// The tangent `A[i][J][k][L] = dP_iJ/dF_kL` of the first Piola stress at `F` (the Hessian
+    /// of `W` for the virial kernel).
+    ///
+    /// # Errors
+    /// As [`crate::kernel::general::piola_tangent`].
+    pub fn piola_tangent(&self, f: &[Vec<f64>]) -> Result<Vec<Vec<Vec<Vec<f64>>>>, FiberError> {
+        piola_tangent(&self.law, self.kernel, f)
     }
 
     /// Simple shear `F = I + gamma e_x e_y` or extension `F = diag(gamma, 1, 1)` in `dim`

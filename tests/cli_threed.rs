@@ -73,6 +73,52 @@ fn stress_keys_and_values() {
     assert!(out.contains("piola") && out.contains("cauchy"));
 }
 
+/// `--tangent`: the key `tangent` nested [i][J][k][L] beside the stress keys, and its table; at
+/// `F = I` with the linear law the material-linear moments `A_xxxx = 3/15`, `A_xxyy = 1/15`
+/// (docs/MODEL.md §10).
+#[test]
+fn stress_tangent() {
+    let v = json(&[
+        "stress",
+        "--dim",
+        "3",
+        "--deformation",
+        "1,0,0;0,1,0;0,0,1",
+        "--law",
+        "linear",
+        "--tangent",
+        "--json",
+    ]);
+    let t = &v["tangent"];
+    assert_eq!(t.as_array().unwrap().len(), 3);
+    assert_eq!(t[0][0][0].as_array().unwrap().len(), 3);
+    assert!((t[0][0][0][0].as_f64().unwrap() - 0.2).abs() < 1e-14);
+    assert!((t[0][0][1][1].as_f64().unwrap() - 1.0 / 15.0).abs() < 1e-14);
+    assert!(v.get("piola").is_some() && v.get("energy").is_some());
+    let v = json(&[
+        "stress",
+        "--deformation",
+        "1.1,0;0,0.9",
+        "--law",
+        "linear",
+        "--json",
+    ]);
+    assert!(v.get("tangent").is_none(), "only on request");
+    let (code, out, _) = run(&[
+        "stress",
+        "--deformation",
+        "1.1,0.05;0,0.9",
+        "--eta",
+        "0.1",
+        "--eps-star",
+        "0.4",
+        "--tangent",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.contains("tangent A = dP_iJ/dF_kL"));
+    assert_eq!(out.lines().filter(|l| l.starts_with("iJ = ")).count(), 4);
+}
+
 #[test]
 fn rheometers_and_saenopy() {
     let mut a = vec!["shear", "--dim", "3", "--gamma", "0.1", "--json"];

@@ -1,6 +1,6 @@
 //! `Model(law, kernel)`, the façade, and `Cell`, a solved cell problem that knows its model.
 
-use crate::arrays::{broadcast, float, matrices, opt, out};
+use crate::arrays::{array, broadcast, float, matrices, opt, out};
 use crate::errors::{IntoPy, argument, detached};
 use crate::laws::{extract_law, law_object, paper_family, py_float, saenopy_repr};
 use crate::records::{
@@ -199,6 +199,26 @@ impl PyModel {
                 .collect::<Result<Vec<_>, _>>()
         })?;
         StressState::of_many(py, &batch, n, &st)
+    }
+
+    /// The tangent of the first Piola stress at `F` (as for `stress_state`: an `n x n` matrix or
+    /// a stack of shape `(..., n, n)`), as `fibernet stress --tangent --json`'s `tangent`: an
+    /// array of shape `(..., n, n, n, n)` with `A[..., i, J, k, L] = dP_iJ/dF_kL` (the Hessian
+    /// of `W` for the virial kernel), from dual numbers on the principal strains.
+    fn piola_tangent(&self, py: Python<'_>, f: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        let (batch, n, fs) = matrices("F", f)?;
+        let m = self.inner;
+        let ts = detached(py, || {
+            fs.iter()
+                .map(|f| m.piola_tangent(f))
+                .collect::<Result<Vec<_>, _>>()
+        })?;
+        let shape: Vec<usize> = batch.iter().copied().chain([n; 4]).collect();
+        let flat = ts
+            .iter()
+            .flat_map(|t| t.iter().flatten().flatten().flatten().copied())
+            .collect();
+        array(py, &shape, flat)
     }
 
     /// Simple shear `F = I + gamma e_x e_y` at `gamma` (a number or an array) in `dim`

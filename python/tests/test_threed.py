@@ -80,6 +80,32 @@ def test_stress_state_of_a_stack_equals_each_matrix():
             assert np.array_equal(one.cauchy, got.cauchy[i, j])
 
 
+@pytest.mark.parametrize("dim", [2, 3])
+def test_piola_tangent_equals_the_cli_and_differences(dim):
+    model = fibernet.Model(fibernet.PaperLaw(0.05, 0.3))
+    # Principal strains clear of 0 (where P is less smooth and differences need tiny steps).
+    f = np.array([[1.12, 0.05, 0.02], [0.03, 0.9, -0.04], [0.01, 0.02, 0.85]])[:dim, :dim]
+    text = ";".join(",".join(repr(float(x)) for x in row) for row in f)
+    ref = cli_json("stress", "--eta", "0.05", "--eps-star", "0.3", "--dim", str(dim),
+                   "--deformation", text, "--tangent")
+    got = model.piola_tangent(f)
+    assert got.shape == (dim,) * 4 and got.dtype == np.float64
+    assert np.array_equal(got, np.array(ref["tangent"]))
+    # Central differences of P (numpy, independent of the dual numbers).
+    h = 1e-5
+    for k in range(dim):
+        for L in range(dim):
+            d = np.zeros((dim, dim))
+            d[k, L] = h
+            fd = (model.stress_state(f + d).piola - model.stress_state(f - d).piola) / (2 * h)
+            assert np.max(np.abs(fd - got[:, :, k, L])) < 1e-7 * np.max(np.abs(got))
+    # A stack: each entry equals its matrix.
+    stack = np.stack([f, f.T @ f])
+    many = model.piola_tangent(stack)
+    assert many.shape == (2,) + (dim,) * 4
+    assert np.array_equal(many[1], model.piola_tangent(stack[1]))
+
+
 @pytest.mark.parametrize("kind", ["shear", "extension"])
 @pytest.mark.parametrize("dim", [2, 3])
 def test_rheometer_equals_the_cli(kind, dim):

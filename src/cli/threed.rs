@@ -19,6 +19,10 @@ pub struct StressArgs {
     /// (3 x 3 with --dim 3).
     #[arg(long, allow_hyphen_values = true)]
     deformation: String,
+    /// Also print the tangent dP_iJ/dF_kL of the first Piola stress (the Hessian of W for the
+    /// virial kernel); JSON key `tangent`, nested as [i][J][k][L].
+    #[arg(long)]
+    tangent: bool,
     /// Print one JSON document.
     #[arg(long)]
     json: bool,
@@ -126,16 +130,51 @@ fn render_state(st: &StressState) -> String {
     s
 }
 
+/// The tangent as an `n^2 x n^2` table: row `(i, J)`, column `(k, L)`.
+fn render_tangent(t: &[Vec<Vec<Vec<f64>>>]) -> String {
+    const AX: [&str; 3] = ["x", "y", "z"];
+    let n = t.len();
+    let mut s = String::from("# tangent A = dP_iJ/dF_kL: row iJ, column kL\n");
+    let head: Vec<String> = (0..n * n)
+        .map(|c| format!("{:>24}", format!("kL = {}{}", AX[c / n], AX[c % n])))
+        .collect();
+    s.push_str(&format!("{:<22}{}\n", "", head.join(" ")));
+    for r in 0..n * n {
+        let (i, jj) = (r / n, r % n);
+        let cells: Vec<String> = (0..n * n)
+            .map(|c| format!("{:>24.16e}", t[i][jj][c / n][c % n]))
+            .collect();
+        s.push_str(&format!(
+            "{:<22}{}\n",
+            format!("iJ = {}{}", AX[i], AX[jj]),
+            cells.join(" ")
+        ));
+    }
+    s
+}
+
 /// `fibernet stress`.
 pub fn stress(args: StressArgs, out: &mut String) -> Result<(), UserError> {
     let model = args.law.model()?;
     let f = parse_matrix(&args.deformation, args.dim as usize)?;
     let st = model.stress_state(&f)?;
-    out.push_str(&if args.json {
-        output::json(&st)
+    let tangent = if args.tangent {
+        Some(model.piola_tangent(&f)?)
     } else {
-        render_state(&st)
-    });
+        None
+    };
+    if args.json {
+        let mut doc = serde_json::to_value(&st).map_err(|e| UserError(e.to_string()))?;
+        if let (Some(t), Value::Object(m)) = (&tangent, &mut doc) {
+            m.insert("tangent".into(), serde_json::json!(t));
+        }
+        out.push_str(&output::json(&doc));
+    } else {
+        out.push_str(&render_state(&st));
+        if let Some(t) = &tangent {
+            out.push_str(&render_tangent(t));
+        }
+    }
     Ok(())
 }
 

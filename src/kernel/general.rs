@@ -130,25 +130,17 @@ fn to_rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// The stress of a deformation gradient `F` (2 x 2 or 3 x 3, row-major), the dimension given by
-/// its size.
-///
-/// ```
-/// use fibernet::{LinearLaw, kernel::{Kernel, general::stress_state}};
-/// // Material-linear 3D small shear: sigma_xy = 2 mu eps_xy = gamma/15 (mu = 1/15).
-/// let g = 1e-7;
-/// let s = stress_state(&LinearLaw, Kernel::Virial, &[vec![1.0, g, 0.0], vec![0.0, 1.0, 0.0], vec![0.0, 0.0, 1.0]]).unwrap();
-/// approx::assert_relative_eq!(s.cauchy[0][1], g / 15.0, max_relative = 1e-6);
-/// ```
-///
-/// # Errors
-/// [`FiberError::OutOfRange`] for a matrix that is not 2 x 2 or 3 x 3 or has `det F <= 0`;
-/// [`FiberError::NotFinite`] for a non-finite entry; the kernel's errors (the lock, ...).
-pub fn stress_state<L: FiberLaw>(
-    law: &L,
-    kernel: Kernel,
-    f: &[Vec<f64>],
-) -> Result<StressState, FiberError> {
+/// A checked deformation gradient with its principal frame: `C - I = Q diag(E_i) Q^T`, and the
+/// principal strains `e_i = E_i/(1 + sqrt(1 + E_i))` in the order of `Q`'s columns.
+struct Frame {
+    fm: DMatrix<f64>,
+    j: f64,
+    strains: Vec<f64>,
+    q: DMatrix<f64>,
+}
+
+/// `F` checked (2 x 2 or 3 x 3, finite, `det F > 0`) and its principal frame (module docs).
+fn principal_frame(f: &[Vec<f64>]) -> Result<Frame, FiberError> {
     let n = f.len();
     if !(n == 2 || n == 3) || f.iter().any(|r| r.len() != n) {
         return Err(FiberError::OutOfRange {
@@ -194,6 +186,30 @@ pub fn stress_state<L: FiberLaw>(
         .iter()
         .map(|&e_big| e_big / (1.0 + (1.0 + e_big).max(0.0).sqrt()))
         .collect();
+    Ok(Frame { fm, j, strains, q })
+}
+
+/// The stress of a deformation gradient `F` (2 x 2 or 3 x 3, row-major), the dimension given by
+/// its size.
+///
+/// ```
+/// use fibernet::{LinearLaw, kernel::{Kernel, general::stress_state}};
+/// // Material-linear 3D small shear: sigma_xy = 2 mu eps_xy = gamma/15 (mu = 1/15).
+/// let g = 1e-7;
+/// let s = stress_state(&LinearLaw, Kernel::Virial, &[vec![1.0, g, 0.0], vec![0.0, 1.0, 0.0], vec![0.0, 0.0, 1.0]]).unwrap();
+/// approx::assert_relative_eq!(s.cauchy[0][1], g / 15.0, max_relative = 1e-6);
+/// ```
+///
+/// # Errors
+/// [`FiberError::OutOfRange`] for a matrix that is not 2 x 2 or 3 x 3 or has `det F <= 0`;
+/// [`FiberError::NotFinite`] for a non-finite entry; the kernel's errors (the lock, ...).
+pub fn stress_state<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    f: &[Vec<f64>],
+) -> Result<StressState, FiberError> {
+    let n = f.len();
+    let Frame { fm, j, strains, q } = principal_frame(f)?;
     let (w, i, fb) = principal_averages(law, kernel, &strains)?;
     let s = &q * DMatrix::from_diagonal(&nalgebra::DVector::from_vec(i.clone())) * q.transpose();
     let p = &fm * &s;
@@ -220,6 +236,118 @@ pub fn stress_state<L: FiberLaw>(
         return Err(FiberError::NotANumber { at: "the stress" });
     }
     Ok(state)
+}
+
+/// The tangent of the first Piola stress, `A[i][J][k][L] = dP_iJ/dF_kL`, of a deformation
+/// gradient `F` (2 x 2 or 3 x 3, row-major): the linearization a finite-element code needs
+/// (`fibernet stress --tangent`).
+///
+/// With `S = <h(|m|) n n^T>`, `h = T/|m|^p`, `m = F n` (the stress of either kernel),
+/// `dS_IJ/dC_KL = <h'(|m|) n_I n_J n_K n_L/(2 |m|)>`, so `D = 2 dS/dC` is fully symmetric in its
+/// four indices, and
+///
+/// ```text
+/// A_iJkL = delta_ik S_JL + F_iI F_kK D_IJKL.
+/// ```
+///
+/// In the principal frame `Q` the only non-zero components of `D` are those whose indices pair
+/// up (the average is even in every `n_a`), and all of them, `D_aabb = D_abab = D_abba`, equal
+/// `<h'/|m| n_a^2 n_b^2> = 2 dI_a/dC_bb = (dI_a/de_b)/l_b`: the principal derivatives of the
+/// averages `I_a` by dual numbers (one evaluation per principal strain), exact also where
+/// principal stretches coincide (no `(I_a - I_b)/(C_aa - C_bb)` quotient is formed). Then
+/// `D_IJKL = Q_Ia Q_Jb Q_Kc Q_Ld D'_abcd`. For the virial kernel `A` is the Hessian of `W`
+/// (`A_iJkL = A_kLiJ`); for the unit kernel it is the derivative of its `P`.
+///
+/// ```
+/// use fibernet::{LinearLaw, kernel::{Kernel, general::piola_tangent}};
+/// // Material-linear 3D at F = I: A_iJkL = <n_i n_J n_k n_L> = (1/15)(d d + d d + d d).
+/// let id = vec![vec![1.0, 0.0, 0.0], vec![0.0, 1.0, 0.0], vec![0.0, 0.0, 1.0]];
+/// let a = piola_tangent(&LinearLaw, Kernel::Virial, &id).unwrap();
+/// approx::assert_relative_eq!(a[0][0][0][0], 3.0 / 15.0, max_relative = 1e-12);
+/// approx::assert_relative_eq!(a[0][0][1][1], 1.0 / 15.0, max_relative = 1e-12);
+/// approx::assert_relative_eq!(a[0][1][0][1], 1.0 / 15.0, max_relative = 1e-12);
+/// ```
+///
+/// At `F = I` a law whose stiffness jumps at zero strain (`eta < 1`) has no derivative (every
+/// fiber sits at its kink: `P` has only directional derivatives there); the values returned at
+/// `F = I` are then not a derivative of `P`.
+///
+/// # Errors
+/// As [`stress_state`].
+#[allow(clippy::needless_range_loop)] // tensor index loops
+pub fn piola_tangent<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+    f: &[Vec<f64>],
+) -> Result<Vec<Vec<Vec<Vec<f64>>>>, FiberError> {
+    use num_dual::Dual64;
+    let Frame {
+        fm,
+        j: _,
+        strains,
+        q,
+    } = principal_frame(f)?;
+    let n = strains.len();
+    // d[a][b] = (dI_a/de_b)/l_b; the plain averages from the first evaluation.
+    let mut d = vec![vec![0.0; n]; n];
+    let mut ii = vec![0.0; n];
+    for b in 0..n {
+        let e: Vec<Dual64> = (0..n)
+            .map(|k| {
+                let x = Dual64::from(strains[k]);
+                if k == b { x.derivative() } else { x }
+            })
+            .collect();
+        let (_, i, _) = principal_averages(law, kernel, &e)?;
+        for a in 0..n {
+            d[a][b] = i[a].eps / (1.0 + strains[b]);
+            ii[a] = i[a].re;
+        }
+    }
+    // D' in the principal frame, then rotated: D_IJKL = Q_Ia Q_Jb Q_Kc Q_Ld D'_abcd.
+    let dp = |a: usize, b: usize, c: usize, e: usize| -> f64 {
+        if a == b && c == e {
+            d[a][c]
+        } else if (a == c && b == e) || (a == e && b == c) {
+            d[a][b]
+        } else {
+            0.0
+        }
+    };
+    let mut big = vec![vec![vec![vec![0.0; n]; n]; n]; n];
+    for (i1, i2, i3, i4) in quads(n) {
+        let mut v = 0.0;
+        for (a, b, c, e) in quads(n) {
+            let w = dp(a, b, c, e);
+            if w != 0.0 {
+                v += q[(i1, a)] * q[(i2, b)] * q[(i3, c)] * q[(i4, e)] * w;
+            }
+        }
+        big[i1][i2][i3][i4] = v;
+    }
+    let s = &q * DMatrix::from_diagonal(&nalgebra::DVector::from_vec(ii)) * q.transpose();
+    // FD_iJkL = F_iI F_kK D_IJKL.
+    let mut a = vec![vec![vec![vec![0.0; n]; n]; n]; n];
+    for (i, jj, k, l) in quads(n) {
+        let mut v = if i == k { s[(jj, l)] } else { 0.0 };
+        for ci in 0..n {
+            for ck in 0..n {
+                v += fm[(i, ci)] * fm[(k, ck)] * big[ci][jj][ck][l];
+            }
+        }
+        a[i][jj][k][l] = v;
+    }
+    if a.iter().flatten().flatten().flatten().any(|v| v.is_nan()) {
+        return Err(FiberError::NotANumber {
+            at: "the stress tangent",
+        });
+    }
+    Ok(a)
+}
+
+/// Every index quadruple of an `n`-dimensional fourth-order tensor.
+fn quads(n: usize) -> impl Iterator<Item = (usize, usize, usize, usize)> {
+    (0..n * n * n * n).map(move |x| (x / (n * n * n), (x / (n * n)) % n, (x / n) % n, x % n))
 }
 
 /// A rheometer deformation of one parameter `gamma` (`fibernet shear`, `fibernet extension`).
