@@ -90,6 +90,20 @@ pub enum FiberError {
         /// Where it arose (the quantity).
         at: &'static str,
     },
+    /// Stretch thinning (`F = diag(lz, 1, lx)`, virial kernel) has no equilibrium at this axial
+    /// stretch: beyond the collapse stretch no free lateral stretch `lx > 0` balances the normal
+    /// stress (`lx -> 0` there; `problems::uniaxial_sphere::held_collapse`).
+    #[error(
+        "stretch thinning has no equilibrium at lz = {stretch}: the free lateral stretch reaches 0 at the collapse stretch lz_c = {collapse}{reduced_note} (virial kernel; fibers along the held direction cannot be relieved)"
+    )]
+    HeldCollapse {
+        /// The axial stretch asked for.
+        stretch: f64,
+        /// The collapse stretch `lz_c`.
+        collapse: f64,
+        /// `", reduced (lz_c - 1)/eps* = X"` for a law with a lock, else empty.
+        reduced_note: String,
+    },
     /// A root finder or shooting method failed; the message says why.
     #[error("no convergence in {solver}: {reason}")]
     NoConvergence {

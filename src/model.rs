@@ -38,7 +38,8 @@ use crate::problems::cell::{
 };
 use crate::problems::uniaxial::{UniaxialPoint, solve_uniaxial, sweep_uniaxial_with_progress};
 use crate::problems::uniaxial_sphere::{
-    HeldPoint, solve_held_sphere, solve_uniaxial_sphere, sweep_held_sphere, sweep_uniaxial_sphere,
+    HeldCollapse, HeldPoint, held_collapse, solve_held_sphere, solve_uniaxial_sphere,
+    sweep_held_sphere, sweep_uniaxial_sphere,
 };
 use serde::Serialize;
 
@@ -228,17 +229,38 @@ impl<L: FiberLaw + Clone> Model<L> {
         check_held(solve_held_sphere(&self.law, self.kernel, stretch)?)
     }
 
-    /// A sweep of stretch thinning in 3D (as [`Model::sweep_in`]).
+    /// A sweep of stretch thinning in 3D (as [`Model::sweep_in`]). With the virial kernel and no
+    /// `max_strain` the sweep's axial strains are `(lz_c - 1) X_i`, ending at the collapse
+    /// stretch `lz_c` ([`Model::held_collapse`]), which comes before the lock (and also exists
+    /// for a law without one).
     ///
     /// # Errors
     /// As [`Model::uniaxial_held`] and [`Model::sweep_in`].
     pub fn sweep_held(&self, dim: Dim, opts: &SweepOptions) -> Result<Vec<HeldPoint>, FiberError> {
         held_dim(dim)?;
-        let scale = sweep_scale(opts, &self.law)?;
+        // By default the sweep ends at the collapse stretch, which comes before any lock (the
+        // virial kernel; `held_collapse`); an explicit `max_strain` beyond it is refused.
+        let collapse = match opts.max_strain {
+            None => held_collapse(&self.law, self.kernel)?,
+            Some(_) => None,
+        };
+        let scale = match collapse {
+            Some(c) => c.strain,
+            None => sweep_scale(opts, &self.law)?,
+        };
         sweep_held_sphere(&self.law, self.kernel, opts.points, scale)?
             .into_iter()
             .map(check_held)
             .collect()
+    }
+
+    /// The collapse stretch of stretch thinning in 3D (`None` for the unit kernel, which has
+    /// none; [`crate::problems::uniaxial_sphere::held_collapse`]).
+    ///
+    /// # Errors
+    /// As [`crate::problems::uniaxial_sphere::held_collapse`].
+    pub fn held_collapse(&self) -> Result<Option<HeldCollapse>, FiberError> {
+        held_collapse(&self.law, self.kernel)
     }
 
     /// Uniaxial stretch with traction-free sides at one axial stretch.

@@ -4,16 +4,21 @@
 //! independent quadrature), the material-linear limit of MODEL.md §10 (`nu = 1/3`,
 //! `E = 8/45`, `sigma_yy/e = 2/45`) with its rate, the equilibrium through the general-F
 //! stress, the AD tangents against central differences, the Carlson `S3` against the
-//! axisymmetric closed form, and the refusal in 2D.
+//! axisymmetric closed form, and the refusal in 2D. The collapse stretch (`held_collapse`)
+//! against tools/ref_held_collapse.py (tests/data/held_collapse.json, 30 digits) and, for linear
+//! fibers, the closed form `AGM(1, lz_c) = 3 pi/4`; `lx -> 0` linearly at the collapse (the rate);
+//! the refusal beyond it.
 
 mod common;
 use common::{AD_FD_RTOL, load, num, rel};
 use fibernet::kernel::Kernel;
 use fibernet::kernel::general::stress_state;
 use fibernet::problems::uniaxial_sphere::{
-    order_s3, order_s3_general, solve_held_sphere, sweep_held_sphere,
+    held_collapse, order_s3, order_s3_general, solve_held_sphere, sweep_held_sphere,
 };
-use fibernet::{AnyLaw, Dim, FiberError, LinearLaw, Model, PaperLaw, Stretch, SweepOptions};
+use fibernet::{
+    AnyLaw, Dim, FiberError, LinearLaw, Model, PaperLaw, SaenopyLaw, Stretch, SweepOptions,
+};
 
 #[test]
 fn points_match_reference() {
@@ -199,4 +204,128 @@ fn cli_held_adds_keys_and_refuses_2d() {
         err.contains("two dimensions") && err.contains("extension"),
         "{err}"
     );
+}
+
+/// Gauss's arithmetic-geometric mean (the closed form of the linear law's collapse).
+fn agm(mut a: f64, mut b: f64) -> f64 {
+    for _ in 0..60 {
+        let (an, bn) = (0.5 * (a + b), (a * b).sqrt());
+        if an == a && bn == b {
+            break;
+        }
+        (a, b) = (an, bn);
+    }
+    a
+}
+
+fn law_of(c: &serde_json::Value) -> AnyLaw {
+    match c["law"].as_str().unwrap() {
+        "paper" => PaperLaw::new(
+            num(c, "eta").unwrap(),
+            num(c, "eps_star").unwrap_or(f64::INFINITY),
+        )
+        .unwrap()
+        .into(),
+        "linear" => PaperLaw::material_linear().into(),
+        "saenopy" => SaenopyLaw::new(
+            num(c, "k").unwrap(),
+            num(c, "d0"),
+            num(c, "lambda_s"),
+            num(c, "ds"),
+        )
+        .unwrap()
+        .into(),
+        other => panic!("law {other}"),
+    }
+}
+
+#[test]
+fn collapse_stretch_matches_reference_and_closed_form() {
+    let data = load("held_collapse.json");
+    let cases = data["cases"].as_array().unwrap();
+    assert!(!cases.is_empty());
+    for c in cases {
+        let law = law_of(c);
+        let got = held_collapse(&law, Kernel::Virial).unwrap().unwrap();
+        let want = num(c, "lz_c").unwrap();
+        assert!(
+            rel(got.stretch, want) < 1e-14,
+            "{c}: {} vs {want}",
+            got.stretch
+        );
+        assert_eq!(got.strain, got.stretch - 1.0);
+        if let Some(x) = num(c, "reduced_c") {
+            assert!(rel(got.reduced.unwrap(), x) < 1e-13, "{c}");
+        }
+    }
+    // Linear fibers: I_x(lz, 0) = 1/3 - pi/(4 AGM(1, lz)).
+    let lin = held_collapse(&PaperLaw::material_linear(), Kernel::Virial)
+        .unwrap()
+        .unwrap();
+    let g = agm(1.0, lin.stretch);
+    assert!(rel(g, 0.75 * std::f64::consts::PI) < 4e-16, "AGM {g}");
+    // The unit kernel has no collapse.
+    assert!(
+        held_collapse(&PaperLaw::new(0.05, 0.3).unwrap(), Kernel::Unit)
+            .unwrap()
+            .is_none()
+    );
+}
+
+/// `lx -> 0` linearly as `lz -> lz_c`: the ratio `lx/(lz_c - lz)` converges, its change shrinking
+/// tenfold with each decade of `lz_c - lz` (an `O(lz_c - lz)` correction).
+#[test]
+fn lateral_stretch_vanishes_linearly_at_the_collapse() {
+    let law = PaperLaw::new(0.05, 0.3).unwrap();
+    let c = held_collapse(&law, Kernel::Virial).unwrap().unwrap();
+    let ratio = |d: f64| {
+        let p = solve_held_sphere(&law, Kernel::Virial, Stretch::Strain(c.strain - d)).unwrap();
+        p.point.lambda_x / d
+    };
+    let r: Vec<f64> = [1e-3, 1e-4, 1e-5].iter().map(|&d| ratio(d)).collect();
+    let (d1, d2) = ((r[1] - r[0]).abs(), (r[2] - r[1]).abs());
+    assert!(d2 < 0.2 * d1, "ratios {r:?}");
+    assert!(r[2] > 1.0 && r[2] < 100.0, "slope {}", r[2]);
+}
+
+#[test]
+fn beyond_the_collapse_is_refused_and_sweeps_end_there() {
+    let law = PaperLaw::new(0.05, 0.3).unwrap();
+    let c = held_collapse(&law, Kernel::Virial).unwrap().unwrap();
+    for e in [c.strain * (1.0 + 1e-9), 0.95 * 0.3, 0.999 * 0.3] {
+        match solve_held_sphere(&law, Kernel::Virial, Stretch::Strain(e)) {
+            Err(FiberError::HeldCollapse { collapse, .. }) => assert_eq!(collapse, c.stretch),
+            other => panic!("strain {e}: {other:?}"),
+        }
+    }
+    let msg = solve_held_sphere(&law, Kernel::Virial, Stretch::Reduced(0.95))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        msg.contains("collapse stretch") && msg.contains("reduced"),
+        "{msg}"
+    );
+    // The default sweep (no max_strain) ends just below the collapse; all its points solve.
+    let model = Model::new(AnyLaw::from(law)).unwrap();
+    let opts = SweepOptions {
+        points: 12,
+        max_strain: None,
+    };
+    let pts = model.sweep_held(Dim::Three, &opts).unwrap();
+    let last = pts.last().unwrap().point;
+    assert!(last.stretch < c.stretch && last.stretch > 1.0 + 0.99 * c.strain);
+    assert!(last.lambda_x < 0.05 && last.lambda_x > 0.0);
+    // An explicit max_strain beyond the collapse is refused, not clipped.
+    let beyond = SweepOptions {
+        points: 4,
+        max_strain: Some(0.29),
+    };
+    assert!(matches!(
+        model.sweep_held(Dim::Three, &beyond),
+        Err(FiberError::HeldCollapse { .. })
+    ));
+    // Linear fibers (no lock): the default sweep also ends at the collapse.
+    let lin = Model::new(AnyLaw::from(PaperLaw::material_linear())).unwrap();
+    let pts = lin.sweep_held(Dim::Three, &opts).unwrap();
+    assert!(pts.last().unwrap().point.stretch < 4.3088047073290070);
 }

@@ -380,8 +380,8 @@ impl PyModel {
     /// --sweep n`: `lz - 1 = scale X_i`, `X_i = sin^2(pi (i - 1/2)/(2 n))` (denser near both
     /// ends), `scale = max_strain` or `eps*`. Each point continues from the previous one. Returns a
     /// `UniaxialPoint` of 1-d arrays of length `n`. `dim=3` and `lateral="held"` as in
-    /// `uniaxial` (held: a `HeldPoint` of arrays; slow close to the lock, so a `max_strain`
-    /// below `0.9 eps*` is advised).
+    /// `uniaxial` (held: a `HeldPoint` of arrays; with the virial kernel and no `max_strain`
+    /// the sweep ends at the collapse stretch `held_collapse()`, where `lambda_x` reaches 0).
     #[pyo3(signature = (n = 100, max_strain = None, dim = 2, lateral = "free"))]
     fn sweep(
         &self,
@@ -393,13 +393,22 @@ impl PyModel {
     ) -> PyResult<Py<PyAny>> {
         let dim = parse_dim(dim)?;
         let held = parse_lateral(lateral)?;
+        let m = self.inner;
+        if held && max_strain.is_none() && m.kernel() == Kernel::Virial {
+            // The library ends the sweep at the collapse stretch, as the command line does.
+            let opts = SweepOptions {
+                points: n,
+                max_strain: None,
+            };
+            let pts = detached(py, || m.sweep_held(dim, &opts))?;
+            return Ok(Py::new(py, HeldPoint::of_many(py, &[pts.len()], &pts)?)?.into_any());
+        }
         if max_strain.is_none() && self.inner.law().eps_star().is_infinite() {
             // The command line's own check (its message), before the library's.
             return Err(argument(
                 "--sweep needs a finite --eps-star or a --max-strain (a number > 0)",
             ));
         }
-        let m = self.inner;
         let opts = SweepOptions {
             points: n,
             max_strain: max_strain.or(Some(m.law().eps_star())),
@@ -410,6 +419,25 @@ impl PyModel {
         }
         let pts = detached(py, || m.sweep_in(dim, &opts))?;
         Ok(Py::new(py, UniaxialPoint::of_many(py, &[pts.len()], &pts)?)?.into_any())
+    }
+
+    /// The collapse stretch of 3D stretch thinning (`lateral="held"`), as the error of `fibernet
+    /// uniaxial --dim 3 --lateral held` beyond it names: a dict `{"stretch", "strain",
+    /// "reduced"}` (`reduced` `None` without a lock), or `None` for the unit kernel (no
+    /// collapse).
+    fn held_collapse(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        let m = self.inner;
+        let c = detached(py, || m.held_collapse())?;
+        Ok(match c {
+            None => py.None(),
+            Some(c) => {
+                let d = PyDict::new(py);
+                d.set_item("stretch", c.stretch)?;
+                d.set_item("strain", c.strain)?;
+                d.set_item("reduced", c.reduced)?;
+                d.into_any().unbind()
+            }
+        })
     }
 
     /// The contracting cell of radius `Rc` in a sheet: the radial map `r(R)` solves

@@ -21,6 +21,7 @@ use crate::error::FiberError;
 use crate::kernel::Kernel;
 use crate::kernel::sphere::{axisymmetric_stress, principal};
 use crate::law::FiberLaw;
+use crate::numeric::adaptive;
 use crate::numeric::quadrature::carlson_rd;
 use crate::numeric::roots::{Ad, GenericResidual, Tolerance, newton_in_bracket};
 use crate::problems::uniaxial::{Stretch, UniaxialPoint, resolve};
@@ -238,6 +239,199 @@ pub fn order_s3_general(l: [f64; 3]) -> f64 {
     0.5 * rd / (l[0] * l[1] * l[2]) - 0.5
 }
 
+/// `I_x(lz, 0+)`: the virial average `<T(e) n_x^2/|m|>` of `F = diag(lz, 1, lx)` in the limit
+/// `lx -> 0`, at the axial strain `e1 = lz - 1` ([`held_collapse`]).
+///
+/// About the `x` axis, `n = (c, s cos phi, s sin phi)` (components `x, y, z`), and at `lx = 0`
+/// `|m| = s L(phi)` with `L^2 = 1 + (lz^2 - 1) sin^2 phi`; with `c dc = -s ds` and
+/// `s = sin t`,
+///
+/// ```text
+/// I_x(lz, 0) = (2/pi) int_0^{pi/2} dphi (1/L) int_0^{pi/2} T(L sin t - 1) cos^2 t dt,
+/// ```
+///
+/// the inner integral split at the crossover `sin t = 1/L` and at the law's taut kink, every
+/// piece smooth; both by the adaptive panels of `numeric::adaptive`.
+fn ix_collapsed<L: FiberLaw, D: Number>(law: &L, e1: D) -> Result<D, FiberError> {
+    use std::f64::consts::FRAC_PI_2;
+    let big = e1 * (e1 + 2.0); // lz^2 - 1
+    let kink = law.taut_kink();
+    let lock = law.lock_strain();
+    let mut failure: Option<FiberError> = None;
+    let mut outer = |phi: D| -> [D; 1] {
+        let sp = phi.sin();
+        let l = (big * sp * sp + 1.0).sqrt();
+        let tc = if l.re() > 1.0 {
+            l.recip().asin()
+        } else {
+            D::from(FRAC_PI_2)
+        };
+        let mut breaks = vec![D::zero(), tc];
+        if let Some(ks) = kink {
+            let r = l.recip() * (1.0 + ks);
+            if r.re() < 1.0 {
+                breaks.push(r.asin());
+            }
+        }
+        breaks.push(D::from(FRAC_PI_2));
+        let tc_re = tc.re();
+        let v = adaptive::integrate(&breaks, 1e-12, &mut |t: D| {
+            let e = l * t.sin() - 1.0;
+            let c = t.cos();
+            let tension = if t.re() < tc_re {
+                e * law.buckled_ratio(e)
+            } else {
+                e * law.taut_ratio(e, lock.map(|es| -e + es))
+            };
+            [tension * c * c]
+        });
+        match v {
+            Ok([v]) => [v / l],
+            Err(err) => {
+                failure.get_or_insert(err);
+                [D::from(f64::NAN)]
+            }
+        }
+    };
+    let mut breaks = vec![D::zero()];
+    if let Some(ks) = kink {
+        // The meridian phi at which the largest strain L - 1 reaches the kink.
+        let s2 = (D::from(ks) * (ks + 2.0)) / big;
+        if s2.re() > 0.0 && s2.re() < 1.0 {
+            breaks.push(s2.sqrt().asin());
+        }
+    }
+    breaks.push(D::from(FRAC_PI_2));
+    let r = adaptive::integrate(&breaks, 1e-13, &mut outer);
+    if let Some(err) = failure {
+        return Err(err);
+    }
+    Ok(r?[0] * std::f64::consts::FRAC_2_PI)
+}
+
+struct Collapsed<'a, L> {
+    law: &'a L,
+}
+
+impl<L: FiberLaw> GenericResidual for Collapsed<'_, L> {
+    fn residual<D: Number>(&self, e1: D) -> Result<D, FiberError> {
+        ix_collapsed(self.law, e1)
+    }
+}
+
+/// The collapse of stretch thinning ([`held_collapse`]).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct HeldCollapse {
+    /// The collapse stretch `lz_c`.
+    pub stretch: f64,
+    /// `lz_c - 1`.
+    pub strain: f64,
+    /// `(lz_c - 1)/eps*` for a law with a lock.
+    pub reduced: Option<f64>,
+}
+
+/// The collapse stretch of stretch thinning in 3D (virial kernel): the axial stretch `lz_c` at
+/// which the free lateral stretch of `F = diag(lz, 1, lx)` reaches zero, `I_x(lz_c, 0+) = 0`.
+///
+/// As `lx -> 0` the virial average `I_x = <T n_x^2/|m|>` has a finite limit (the fibers near the
+/// `x` axis give an integrable `1/|m|` point singularity on the sphere), which increases with
+/// `lz` from `eta (1/3 - pi/4) < 0` at `lz = 1` (for the paper's law) and, for a law with a
+/// lock, diverges (logarithmically) as `lz` reaches it. Its root `lz_c` bounds the equilibria:
+/// for `lz < lz_c` a unique `lx > 0` balances the normal stress, and `lx -> 0` linearly as
+/// `lz -> lz_c`; beyond it none does (the held fibers in the `y z` plane cannot shorten).
+/// For linear fibers `I_x(lz, 0) = 1/3 - pi/(4 AGM(1, lz))`, so `AGM(1, lz_c) = 3 pi/4`,
+/// `lz_c = 4.3137...`. With the unit kernel the limit is `-inf` (the buckled fibers near the
+/// `x` axis give `int ds/s`): there is no collapse, and this returns `None`.
+///
+/// ```
+/// use fibernet::{PaperLaw, Kernel, problems::uniaxial_sphere::held_collapse};
+/// let c = held_collapse(&PaperLaw::new(0.05, 0.3).unwrap(), Kernel::Virial).unwrap().unwrap();
+/// assert!(c.reduced.unwrap() > 0.9 && c.reduced.unwrap() < 0.92);
+/// ```
+///
+/// # Errors
+/// [`FiberError::NoConvergence`] if the quadrature or the root finder fails.
+pub fn held_collapse<L: FiberLaw>(
+    law: &L,
+    kernel: Kernel,
+) -> Result<Option<HeldCollapse>, FiberError> {
+    if kernel == Kernel::Unit {
+        return Ok(None);
+    }
+    let f = |e: f64| ix_collapsed(law, e);
+    let lo = (0.0, f(0.0)?);
+    let fail = |why: String| FiberError::NoConvergence {
+        solver: "3D stretch thinning collapse stretch",
+        reason: why,
+    };
+    if lo.1 >= 0.0 {
+        return Err(fail(format!(
+            "the collapsed normal stress is {} >= 0 at lz = 1",
+            lo.1
+        )));
+    }
+    let mut hi = None;
+    if let Some(es) = law.lock_strain() {
+        for k in [1e-2, 1e-4, 1e-6, 1e-8, 1e-10] {
+            let e = es * (1.0 - k);
+            let v = f(e)?;
+            if v > 0.0 {
+                hi = Some((e, v));
+                break;
+            }
+        }
+    } else {
+        let mut e = 1.0;
+        while e <= 1e6 {
+            let v = f(e)?;
+            if v > 0.0 {
+                hi = Some((e, v));
+                break;
+            }
+            e *= 2.0;
+        }
+    }
+    let hi = hi.ok_or_else(|| {
+        fail("the collapsed normal stress stays negative up to the lock (or lz = 1e6)".into())
+    })?;
+    let tol = Tolerance {
+        abs: 1e-300,
+        rel: 4.0 * f64::EPSILON,
+    };
+    let e = newton_in_bracket(
+        Ad(Collapsed { law }),
+        0.5 * (lo.0 + hi.0),
+        lo,
+        hi,
+        tol,
+        "3D stretch thinning collapse stretch",
+    )?;
+    Ok(Some(HeldCollapse {
+        stretch: 1.0 + e,
+        strain: e,
+        reduced: law.lock_strain().map(|es| e / es),
+    }))
+}
+
+/// The error for an axial strain `e1` at or beyond the collapse.
+fn collapse_error<L: FiberLaw>(law: &L, kernel: Kernel, e1: f64) -> FiberError {
+    match held_collapse(law, kernel) {
+        Ok(Some(c)) => FiberError::HeldCollapse {
+            stretch: 1.0 + e1,
+            collapse: c.stretch,
+            reduced_note: c
+                .reduced
+                .map(|x| format!(", reduced (lz_c - 1)/eps* = {x}"))
+                .unwrap_or_default(),
+        },
+        Ok(None) => FiberError::NoConvergence {
+            solver: "3D stretch thinning lateral stretch",
+            reason: format!("no collapse, yet no lateral stretch at lz = {}", 1.0 + e1),
+        },
+        Err(e) => e,
+    }
+}
+
 /// One point of stretch thinning in 3D (the `y` direction held; [`HeldPoint`]).
 ///
 /// ```
@@ -258,6 +452,10 @@ pub fn solve_held_sphere<L: FiberLaw>(
     let (e1, reduced, _) = resolve(law, input)?;
     let res = HeldResidual { law, kernel, e1 };
     let f = |x: f64| res.residual(x);
+    // An equilibrium exists only below the collapse stretch (virial kernel; `held_collapse`).
+    if kernel == Kernel::Virial && ix_collapsed(law, e1)? >= 0.0 {
+        return Err(collapse_error(law, kernel, e1));
+    }
     let hi = (0.0, f(0.0)?);
     let mut lo_x = -(0.5 * e1.ln_1p()).clamp(1e-300, 0.5);
     let mut lo = (lo_x, f(lo_x)?);
@@ -266,7 +464,7 @@ pub fn solve_held_sphere<L: FiberLaw>(
             return Err(FiberError::NoConvergence {
                 solver: "3D stretch thinning lateral stretch",
                 reason: format!(
-                    "no lateral stretch above 1e-12 balances the normal stress at lz = {}",
+                    "the lateral stretch is below 1e-12 at lz = {} (within rounding of the collapse stretch)",
                     1.0 + e1
                 ),
             });
