@@ -38,7 +38,7 @@ use crate::kernel::stress::Kernel;
 use crate::kinematics::MAX_STRAIN;
 use crate::law::FiberLaw;
 use crate::numeric::adaptive;
-use crate::numeric::quadrature::{GL_ORDERS, gauss_legendre};
+use crate::numeric::quadrature::{GL_ORDERS, carlson_rd, carlson_rf, gauss_legendre};
 
 /// The panel test of each inner integral: a panel is accepted when its 16-point value and the sum
 /// on its halves agree to this fraction of the integral's norm (shared by width). The accepted
@@ -69,19 +69,15 @@ pub struct SphereAverages<D> {
 /// `la2`, `lt2` are the squared stretches themselves (`1 + E`): when one is below `1/4`,
 /// `|m|^2 = l_a^2 c^2 + l_t^2 (1 - c^2)` is formed from them, since `1 + E_t + ...` would cancel
 /// (to nothing when `l_t^2` is below the rounding of 1), and `e = |m| - 1`.
-fn inner<L: FiberLaw, D: Number>(
-    law: &L,
-    kernel: Kernel,
-    ea_big: D,
-    et_big: D,
-    la2: D,
-    lt2: D,
-) -> Result<[D; 4], FiberError> {
-    inner_with(law, kernel, ea_big, et_big, la2, lt2, true)
-}
-
-/// [`inner`], with the energy (component 0) left at zero unless `with_energy` (the stress alone,
+///
+/// The energy (component 0) is left at zero unless `with_energy` (the stress alone,
 /// for the uniaxial solver, costs less).
+///
+/// With `minus_buckled = Some(eta)` (a law whose buckled branch is `T = eta e`, the virial
+/// kernel) the integrand is the law's minus that buckled branch continued over the whole
+/// sphere: zero on the buckled pieces (which are skipped), `(T - eta e)/|m|` and
+/// `U - eta e^2/2` on the taut ones, where `|m| >= 1`. The continued branch is averaged in closed
+/// form by the caller ([`buckled_sphere`]); `fb` is unchanged.
 #[allow(clippy::too_many_arguments)]
 fn inner_with<L: FiberLaw, D: Number>(
     law: &L,
@@ -91,6 +87,7 @@ fn inner_with<L: FiberLaw, D: Number>(
     la2: D,
     lt2: D,
     with_energy: bool,
+    minus_buckled: Option<f64>,
 ) -> Result<[D; 4], FiberError> {
     let (a, t) = (ea_big.re(), et_big.re());
     let diff = ea_big - et_big;
@@ -178,11 +175,17 @@ fn inner_with<L: FiberLaw, D: Number>(
                 g0 - diff * c2 / (lt + m)
             }
         });
-        let (tension, energy) = match (taut, with_energy) {
-            (true, true) => (e * law.taut_ratio(e, gap), law.energy_with_gap(e, gap)),
-            (true, false) => (e * law.taut_ratio(e, gap), D::zero()),
-            (false, true) => (e * law.buckled_ratio(e), law.energy(e)),
-            (false, false) => (e * law.buckled_ratio(e), D::zero()),
+        let (tension, energy) = match (taut, with_energy, minus_buckled) {
+            (false, _, Some(_)) => return [D::zero(); 3],
+            (true, true, Some(eta)) => (
+                e * (law.taut_ratio(e, gap) - eta),
+                law.energy_with_gap(e, gap) - e * e * (0.5 * eta),
+            ),
+            (true, false, Some(eta)) => (e * (law.taut_ratio(e, gap) - eta), D::zero()),
+            (true, true, None) => (e * law.taut_ratio(e, gap), law.energy_with_gap(e, gap)),
+            (true, false, None) => (e * law.taut_ratio(e, gap), D::zero()),
+            (false, true, None) => (e * law.buckled_ratio(e), law.energy(e)),
+            (false, false, None) => (e * law.buckled_ratio(e), D::zero()),
         };
         let f = if unit { tension / mm } else { tension / m };
         [energy, f * c2, f * s2]
@@ -210,7 +213,9 @@ fn inner_with<L: FiberLaw, D: Number>(
             let mut r = [D::zero(); 3];
             for k in 0..n - 1 {
                 let (lo, hi) = (breaks[k], breaks[k + 1]);
-                if hi.re() <= lo.re() {
+                if hi.re() <= lo.re()
+                    || (minus_buckled.is_some() && !taut_piece(lo.re(), hi.re()))
+                {
                     continue;
                 }
                 let top = k == n - 2;
@@ -344,13 +349,22 @@ fn fixed_orders(
 /// (Trefethen and Weideman, SIAM Review 56 (2014), Thm 3.2: error `<= 4 pi M/(exp(a N) - 1)`).
 /// The count is sized for `exp(-0.9 a N) <= 1e-15`; `n` intervals on `[0, pi/2]` of the even
 /// `pi`-periodic integrand are `N = 2n` nodes per period `2 pi` of `theta`.
-fn trapezoid_intervals(ea: f64, eb: f64, ec: f64, lock_big: Option<f64>) -> Option<usize> {
+///
+/// `with_m0 = false` leaves out `E_t = -1`: the taut cap `[c0, 1]` about a stretched axis (the
+/// only piece of the split integrand, `inner_with`) keeps `|m| >= 1` there.
+fn trapezoid_intervals(
+    ea: f64,
+    eb: f64,
+    ec: f64,
+    lock_big: Option<f64>,
+    with_m0: bool,
+) -> Option<usize> {
     let (mean, half) = (0.5 * (eb + ec), 0.5 * (eb - ec));
     if half == 0.0 {
         return Some(4);
     }
     let mut a = f64::INFINITY;
-    for es in [Some(0.0), Some(-1.0), Some(ea), lock_big]
+    for es in [Some(0.0), with_m0.then_some(-1.0), Some(ea), lock_big]
         .into_iter()
         .flatten()
     {
@@ -403,6 +417,109 @@ fn validate<L: FiberLaw, D: Number>(law: &L, strains: &[D; 3]) -> Result<(), Fib
         }
     }
     Ok(())
+}
+
+/// [`validate`] for stretches: finite, positive, below the law's lock.
+fn validate_stretches<L: FiberLaw, D: Number>(law: &L, l: &[D; 3]) -> Result<(), FiberError> {
+    const NAMES: [&str; 3] = ["l1", "l2", "l3"];
+    for (i, x) in l.iter().enumerate() {
+        let x = x.re();
+        if !x.is_finite() {
+            return Err(FiberError::NotFinite {
+                name: NAMES[i],
+                value: x,
+            });
+        }
+        if x <= 0.0 {
+            return Err(FiberError::NonPositiveStretch {
+                name: NAMES[i],
+                value: x,
+            });
+        }
+    }
+    // The strain checks (size, lock) on the stretches above 1/2, where l - 1 is exact.
+    let e: [D; 3] = std::array::from_fn(|i| {
+        if l[i].re() > 0.5 {
+            l[i] - 1.0
+        } else {
+            D::from(-0.5)
+        }
+    });
+    validate(law, &e)
+}
+
+/// `sqrt`, keeping an exact zero (with its zero derivative parts) zero.
+fn sqrt0<D: Number>(x: D) -> D {
+    if x.re() == 0.0 { x } else { x.sqrt() }
+}
+
+/// The buckled branch `T = eta e` continued over the whole sphere, virial kernel, in closed form:
+/// `[<eta e^2/2>, <eta e n_i^2/|m|>]` for the squared principal stretches `a = sq` (at most one
+/// zero). With `<|m|> = R_G(a)`, `<|m|^2> = (a_0 + a_1 + a_2)/3` and
+/// `<n_i^2/|m|> = 2 dR_G/da_i = (R_F(a) - a_i R_D(a_j, a_k, a_i)/3)/2` (Carlson; the sum over
+/// `i` is `R_F = <1/|m|>` by `sum_i a_i R_D(.., a_i) = 3 R_F`, DLMF 19.21.13), and
+/// `6 R_G = 3 z R_F - (x - z)(y - z) R_D(x, y, z) + 3 sqrt(x y/z)` with `z` the middle value
+/// (DLMF 19.21.10, no cancellation). A vanishing `a_i` leaves `a_i R_D -> 0`: the finite limit of
+/// the average at a vanishing stretch.
+fn buckled_sphere<D: Number>(eta: f64, a: [D; 3]) -> [D; 4] {
+    let rf = carlson_rf(a[0], a[1], a[2]);
+    let rd: [Option<D>; 3] = std::array::from_fn(|i| {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        (a[i].re() > 0.0).then(|| carlson_rd(a[j], a[k], a[i]))
+    });
+    let mut out = [D::zero(); 4];
+    for i in 0..3 {
+        let t = rd[i].map_or(D::zero(), |d| a[i] * d / 3.0);
+        let v = (rf - t) * 0.5;
+        out[i + 1] = (-v + 1.0 / 3.0) * eta;
+    }
+    // The middle value as z.
+    let mut idx = [0usize, 1, 2];
+    idx.sort_by(|&p, &q| a[p].re().total_cmp(&a[q].re()));
+    let (x, z, y) = (a[idx[0]], a[idx[1]], a[idx[2]]);
+    let rdz = rd[idx[1]].unwrap_or(D::zero());
+    let rg = (z * rf * 3.0 - (x - z) * (y - z) * rdz + sqrt0(x * y / z) * 3.0) / 6.0;
+    let m2 = (a[0] + a[1] + a[2]) / 3.0;
+    out[0] = (m2 - rg * 2.0 + 1.0) * (0.5 * eta);
+    out
+}
+
+/// [`buckled_sphere`] for an axisymmetric deformation, from the stretches `la` (axis) and `lt`
+/// (each transverse), by elementary functions of the stretches themselves (a transverse stretch
+/// of `1e-300` has no square in double): `[W, I_axis, I_each_transverse]`. With
+/// `|m|^2 = l_t^2 + k^2 c^2`, `k^2 = l_a^2 - l_t^2`, `G0 = int_0^1 dc/|m|`,
+/// `G2 = int_0^1 c^2/|m| dc`, `M1 = int_0^1 |m| dc`: for `k^2 > 0`, `A = ln((k + l_a)/l_t)`
+/// (`asinh(k/l_t)`), `G0 = A/k`, `G2 = l_a/(2k^2) - l_t^2 A/(2k^3)`, `M1 = l_a/2 + l_t^2 A/(2k)`;
+/// for `k^2 = -K^2 < 0`, `B = atan(K/l_a)`, `G0 = B/K`, `G2 = -l_a/(2K^2) + l_t^2 B/(2K^3)`,
+/// `M1 = l_a/2 + l_t^2 B/(2K)`. Then `I_a = eta (1/3 - G2)`, `I_t = eta (1/3 - (G0 - G2)/2)`,
+/// `W = (eta/2)(<|m|^2> - 2 M1 + 1)`. The caller keeps `|k^2|` away from zero (the forms cancel
+/// there).
+fn buckled_axisymmetric<D: Number>(eta: f64, la: D, lt: D) -> [D; 3] {
+    let k2 = (la - lt) * (la + lt);
+    let lt2 = lt * lt;
+    let (g0, g2, m1) = if k2.re() > 0.0 {
+        let k = k2.sqrt();
+        let a = (k + la).ln() - lt.ln();
+        (
+            a / k,
+            la / (k2 * 2.0) - lt2 * a / (k2 * k * 2.0),
+            la * 0.5 + lt2 * a / (k * 2.0),
+        )
+    } else {
+        let kk = (-k2).sqrt();
+        let bb = (kk / la).atan();
+        (
+            bb / kk,
+            la / (k2 * 2.0) + lt2 * bb / (-k2 * kk * 2.0),
+            la * 0.5 + lt2 * bb / (kk * 2.0),
+        )
+    };
+    let m2 = (la * la + lt2 * 2.0) / 3.0;
+    [
+        (m2 - m1 * 2.0 + 1.0) * (0.5 * eta),
+        (-g2 + 1.0 / 3.0) * eta,
+        (-(g0 - g2) * 0.5 + 1.0 / 3.0) * eta,
+    ]
 }
 
 /// The averages of an axisymmetric deformation: axial strain `ea`, transverse strain `et`
@@ -472,6 +589,7 @@ fn axisymmetric_inner<L: FiberLaw, D: Number>(
         la * la,
         lt * lt,
         with_energy,
+        None,
     )
 }
 
@@ -480,7 +598,8 @@ fn axisymmetric_inner<L: FiberLaw, D: Number>(
 ///
 /// # Errors
 /// As [`axisymmetric`]; [`FiberError::NoConvergence`] when the outer average does not converge
-/// (principal stretches of extreme ratios).
+/// (principal stretches of extreme ratios); [`FiberError::OutOfRange`] for the unit kernel at a
+/// principal stretch below [`UNIT_MIN_STRETCH`] (its average diverges there).
 pub fn principal<L: FiberLaw, D: Number>(
     law: &L,
     kernel: Kernel,
@@ -492,7 +611,49 @@ pub fn principal<L: FiberLaw, D: Number>(
         e[1] * (e[1] + 2.0),
         e[2] * (e[2] + 2.0),
     ];
-    let sq: [D; 3] = std::array::from_fn(|i| (e[i] + 1.0) * (e[i] + 1.0));
+    let l: [D; 3] = std::array::from_fn(|i| e[i] + 1.0);
+    principal_core(law, kernel, big, l)
+}
+
+/// [`principal`] given the principal stretches `l` themselves instead of the strains: a stretch
+/// below `1.1e-16` (`l - 1` rounds to `-1`) is representable only so. For a stretch near one
+/// the strain form keeps more digits.
+///
+/// ```
+/// use fibernet::{PaperLaw, kernel::{Kernel, sphere::principal_stretches}};
+/// let law = PaperLaw::new(0.05, 0.3).unwrap();
+/// // Stretch thinning with a held y at lx = 1e-200: the virial averages have a finite limit.
+/// let s = principal_stretches(&law, Kernel::Virial, [1.272, 1.0, 1e-200]).unwrap();
+/// assert!(s.i[2] < 0.0 && s.i[2] > -1e-3);
+/// ```
+///
+/// # Errors
+/// As [`principal`].
+pub fn principal_stretches<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    l: [D; 3],
+) -> Result<SphereAverages<D>, FiberError> {
+    validate_stretches(law, &l)?;
+    let big: [D; 3] = std::array::from_fn(|i| (l[i] - 1.0) * (l[i] + 1.0));
+    principal_core(law, kernel, big, l)
+}
+
+/// Smallest principal stretch the unit kernel answers outside the axisymmetric case (and
+/// [`UNIT_MIN_AXI_STRETCH`] in it): its averages `<T n_i^2/|m|^2>` diverge logarithmically as a
+/// stretch vanishes, and the nested panels that resolve the layer grow without bound.
+pub const UNIT_MIN_STRETCH: f64 = 1e-4;
+/// Smallest transverse stretch of the axisymmetric unit kernel (the uniaxial solver's range).
+pub const UNIT_MIN_AXI_STRETCH: f64 = 1e-12;
+
+/// [`principal`] on `E_i = l_i^2 - 1` and the stretches `l_i` (validated).
+fn principal_core<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    big: [D; 3],
+    l: [D; 3],
+) -> Result<SphereAverages<D>, FiberError> {
+    let sq: [D; 3] = std::array::from_fn(|i| l[i] * l[i]);
     let r = [big[0].re(), big[1].re(), big[2].re()];
     // The axis: the odd one of an equal pair, else the one whose sign differs from the others.
     // With dual numbers equal values may carry different derivatives: the phi average then
@@ -523,22 +684,111 @@ pub fn principal<L: FiberLaw, D: Number>(
         1 => (0, 2),
         _ => (0, 1),
     };
-    let mut out = SphereAverages {
-        energy: D::zero(),
-        i: [D::zero(); 3],
-        fb: D::zero(),
+    let lmin = l.iter().map(|x| x.re()).fold(f64::INFINITY, f64::min);
+    let axisymmetric = plain && r[b] == r[c];
+    if matches!(kernel, Kernel::Unit) {
+        let floor = if axisymmetric {
+            UNIT_MIN_AXI_STRETCH
+        } else {
+            UNIT_MIN_STRETCH
+        };
+        if lmin < floor {
+            return Err(FiberError::OutOfRange {
+                name: "stretch",
+                range: "unit kernel: smallest principal stretch >= 1e-4 (1e-12 with the other two equal); its averages diverge as it vanishes",
+                value: lmin,
+            });
+        }
+    }
+    if sq.iter().filter(|x| x.re() == 0.0).count() > 1 && !axisymmetric {
+        return Err(FiberError::OutOfRange {
+            name: "stretch",
+            range: "at most one principal stretch whose square underflows (1e-154), unless the two are equal",
+            value: lmin,
+        });
+    }
+    // A law with a linear buckled branch, the virial kernel: that branch continued over the whole
+    // sphere in closed form (`buckled_sphere`), the difference on the taut pieces only, where
+    // `|m| >= 1`: exact at a vanishing stretch, whose `1/|m|` point singularity is the closed
+    // form's. Used where it pays (a small stretch, or the general path: half the inner
+    // evaluations) and the strains are not small (the closed form's `1/3 - <n_i^2/|m|>` cancels
+    // like the strain).
+    let split = match (kernel, law.buckled_linear_stiffness()) {
+        (Kernel::Virial, Some(eta)) if !law.adaptive_quadrature() => Some(eta),
+        _ => None,
     };
-    if plain && r[b] == r[c] {
-        let [w, ja, jt, fb] = inner(law, kernel, big[axis], big[b], sq[axis], sq[b])?;
+    let rmax = r.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let smin = lmin * lmin;
+    if axisymmetric {
+        let (la2, lt2) = (sq[axis].re(), sq[b].re());
+        let k2 = (la2 - lt2).abs();
+        let mut out = SphereAverages {
+            energy: D::zero(),
+            i: [D::zero(); 3],
+            fb: D::zero(),
+        };
+        let split = split.filter(|_| smin < 0.25 && k2 > 0.1 * la2.max(lt2));
+        let [w, ja, jt, fb] = inner_with(
+            law,
+            kernel,
+            big[axis],
+            big[b],
+            sq[axis],
+            sq[b],
+            true,
+            split,
+        )?;
         out.energy = w;
         out.i[axis] = ja;
         out.i[b] = jt * 0.5;
         out.i[c] = jt * 0.5;
         out.fb = fb;
+        if let Some(eta) = split {
+            let [wb, ia, it] = buckled_axisymmetric(eta, l[axis], l[b]);
+            out.energy += wb;
+            out.i[axis] += ia;
+            out.i[b] += it;
+            out.i[c] += it;
+        }
         return Ok(out);
     }
+    let split = split.filter(|_| smin < 0.25 || rmax >= 0.05);
+    let mut out = principal_outer(law, kernel, big, sq, axis, b, c, split)?;
+    if let Some(eta) = split {
+        let [wb, i0, i1, i2] = buckled_sphere(eta, sq);
+        out.energy += wb;
+        out.i[0] += i0;
+        out.i[1] += i1;
+        out.i[2] += i2;
+    }
+    Ok(out)
+}
+
+/// The numerical part of [`principal_core`] off the axisymmetric case: the outer average over
+/// `phi` about `axis` of the inner integrals, those minus the continued buckled branch with
+/// `split` (`inner_with`).
+#[allow(clippy::too_many_arguments)]
+fn principal_outer<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    big: [D; 3],
+    sq: [D; 3],
+    axis: usize,
+    b: usize,
+    c: usize,
+    split: Option<f64>,
+) -> Result<SphereAverages<D>, FiberError> {
+    let r = [big[0].re(), big[1].re(), big[2].re()];
+    let inner = |law: &L, kernel: Kernel, ea: D, et: D, la2: D, lt2: D| {
+        inner_with(law, kernel, ea, et, la2, lt2, true, split)
+    };
+    let mut out = SphereAverages {
+        energy: D::zero(),
+        i: [D::zero(); 3],
+        fb: D::zero(),
+    };
     if r[axis] == 0.0 && r[b] * r[c] < 0.0 {
-        return zero_strain_outer(law, kernel, big, sq, axis, b, c, out);
+        return zero_strain_outer(law, kernel, big, sq, axis, b, c, out, split);
     }
     // Outer trapezoidal average over phi in [0, pi/2], nodes phi_j = j (pi/2)/n.
     let node = |phi: f64| -> Result<[D; 5], FiberError> {
@@ -584,6 +834,7 @@ pub fn principal<L: FiberLaw, D: Number>(
             r[b],
             r[c],
             law.lock_strain().map(|es| es * (2.0 + es)),
+            split.is_none() || r[axis] < 0.0,
         )
     {
         let mut sum = [D::zero(); 5];
@@ -696,13 +947,14 @@ fn zero_strain_outer<L: FiberLaw, D: Number>(
     b: usize,
     c: usize,
     out: SphereAverages<D>,
+    split: Option<f64>,
 ) -> Result<SphereAverages<D>, FiberError> {
     let node = |phi: D| -> Result<[D; 5], FiberError> {
         let (s, co) = phi.sin_cos();
         let (c2, s2) = (co * co, s * s);
         let et = big[b] * c2 + big[c] * s2;
         let lt2 = sq[b] * c2 + sq[c] * s2;
-        let [w, ja, jt, fb] = inner(law, kernel, big[axis], et, sq[axis], lt2)?;
+        let [w, ja, jt, fb] = inner_with(law, kernel, big[axis], et, sq[axis], lt2, true, split)?;
         Ok([w, ja, jt * c2, jt * s2, fb])
     };
     let phi_at = |es: D| ((-big[c] + es) / (big[b] - big[c])).sqrt().acos();
@@ -730,6 +982,13 @@ fn zero_strain_outer<L: FiberLaw, D: Number>(
     let mut orders = Vec::with_capacity(breaks.len());
     for w in breaks.windows(2) {
         let (lo, hi) = (w[0].re(), w[1].re());
+        // A buckled side of the split integrand is zero (and fb = 1): any rule is exact.
+        let mid = 0.5 * (lo + hi);
+        let (cm, sm) = (mid.cos(), mid.sin());
+        if split.is_some() && big[b].re() * cm * cm + big[c].re() * sm * sm <= 0.0 {
+            orders.push(8);
+            continue;
+        }
         let rho = sing
             .iter()
             .map(|&(x, y)| bernstein_rho(lo, hi, x, y))
