@@ -49,6 +49,12 @@ use crate::numeric::quadrature::{GL_ORDERS, carlson_rd, carlson_rf, gauss_legend
 const INNER_RTOL: f64 = 1e-10;
 /// Relative accuracy of the outer (phi) average.
 const OUTER_RTOL: f64 = 2e-14;
+/// Target of `exp(-a N)` for the a-priori trapezoidal count of the outer average
+/// (`trapezoid_intervals`). The bound's singularities are branch points (`c0 ~ E_t^(1/2)` in
+/// `fb`, `E_t^(3/2)` in the stresses), whose Fourier coefficients carry an extra algebraic
+/// decay: at the bench case (`0.15, -0.05, -0.2`, 14 nodes) the errors are `<= 4e-16` of the
+/// references' norms, where the bound says `1e-13`.
+const OUTER_TOL: f64 = 1e-13;
 /// Largest number of trapezoidal outer nodes before the adaptive fallback.
 const TRAPEZOID_MAX: usize = 256;
 
@@ -209,6 +215,7 @@ fn inner_with<L: FiberLaw, D: Number>(
             diff.re(),
             lock_big.map(|l| l - et_big.re()),
             taut_piece,
+            minus_buckled.is_some(),
         ) {
             let mut r = [D::zero(); 3];
             for k in 0..n - 1 {
@@ -272,7 +279,9 @@ const FIXED_TOL: f64 = 1e-15;
 fn bernstein_rho(lo: f64, hi: f64, x: f64, y: f64) -> f64 {
     let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
     let (zx, zy) = ((x - mid) / half, y / half);
-    let a = 0.5 * ((zx - 1.0).hypot(zy) + (zx + 1.0).hypot(zy));
+    // Moderate arguments: sqrt of the sums of squares (libm's hypot costs ten times more).
+    let zy2 = zy * zy;
+    let a = 0.5 * (((zx - 1.0) * (zx - 1.0) + zy2).sqrt() + ((zx + 1.0) * (zx + 1.0) + zy2).sqrt());
     a + (a * a - 1.0).max(0.0).sqrt()
 }
 
@@ -293,11 +302,12 @@ fn fixed_orders(
     diff: f64,
     lock_rel: Option<f64>,
     taut_piece: impl Fn(f64, f64) -> bool,
+    taut_only: bool,
 ) -> Option<[usize; 3]> {
     let mut orders = [8usize; 3];
     for (k, w) in breaks.windows(2).enumerate() {
         let (lo, hi) = (w[0], w[1]);
-        if hi <= lo {
+        if hi <= lo || (taut_only && !taut_piece(lo, hi)) {
             continue;
         }
         let mut rho = f64::INFINITY;
@@ -347,7 +357,7 @@ fn fixed_orders(
 /// `|Im theta| = acosh(|(E_s - Ebar)/dE|)`; the trapezoidal rule with `N` nodes per period of
 /// a periodic function analytic in the strip `|Im theta| < a` converges like `exp(-a N)`
 /// (Trefethen and Weideman, SIAM Review 56 (2014), Thm 3.2: error `<= 4 pi M/(exp(a N) - 1)`).
-/// The count is sized for `exp(-0.9 a N) <= 1e-15`; `n` intervals on `[0, pi/2]` of the even
+/// The count is sized for `exp(-a N) <= 1e-13` (`OUTER_TOL`); `n` intervals on `[0, pi/2]` of the even
 /// `pi`-periodic integrand are `N = 2n` nodes per period `2 pi` of `theta`.
 ///
 /// `with_m0 = false` leaves out `E_t = -1`: the taut cap `[c0, 1]` about a stretched axis (the
@@ -374,8 +384,9 @@ fn trapezoid_intervals(
         }
         a = a.min(r.acosh());
     }
-    let nodes = -(FIXED_TOL.ln()) / (ELLIPSE_MARGIN * a);
+    let nodes = -(OUTER_TOL.ln()) / a;
     let n = (0.5 * nodes).ceil().max(4.0);
+
     if n <= TRAPEZOID_MAX as f64 {
         Some(n as usize)
     } else {
