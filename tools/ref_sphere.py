@@ -6,7 +6,8 @@ root:
     nice -n 10 python3 tools/ref_sphere.py
 
 It writes tests/data/sphere_reference.json (``--only-general`` recomputes the general cases of
-an existing file).  Deterministic (no randomness, no timing in the file).
+an existing file, ``--only-stretches`` the cases given by stretches with a tiny one, method in
+``thin``).  Deterministic (no randomness, no timing in the file).
 
 Model (docs/MODEL.md, "Three dimensions")
 -----------------------------------------
@@ -448,9 +449,145 @@ def main():
         fh.write("\n")
 
 
+def thin(law, stretches):
+    """[W, I_0, I_1, I_2, fb] (virial) for principal stretches (l_0, l_1, l_2) with l_2 the smallest
+    (a tiny one allowed: the inputs are stretches, not strains), about the axis 2.  Independent of
+    the kernel's method: n = (s cos phi, s sin phi, c) about axis 2, l_phi^2 = l_0^2 cos^2 phi +
+    l_1^2 sin^2 phi, and c = cs sin(psi), cs = l_phi/sqrt(l_phi^2 - l_2^2), which makes
+    |m| = l_phi cos(psi) and dc/|m| = (cs/l_phi) dpsi: the 1/|m| point singularity at the axis is
+    gone, the integrand is analytic in psi between 0, the kink cos(psi_k) = 1/l_phi and
+    psi_max (cos psi_max = l_2/l_phi).  tanh-sinh in psi and in phi, phi split where l_phi = 1."""
+    l0, l1, l2 = [mp.mpf(x) for x in stretches]
+
+    def at(phi):
+        lp2 = l0 ** 2 * mp.cos(phi) ** 2 + l1 ** 2 * mp.sin(phi) ** 2
+        lp = mp.sqrt(lp2)
+        L = lp2 - l2 ** 2
+        cs = lp / mp.sqrt(L)
+        pmax = mp.atan2(mp.sqrt(L), l2)
+        pts = [mp.mpf(0)]
+        if lp > 1:
+            pts.append(mp.acos(1 / lp))
+        pts.append(pmax)
+
+        def parts(psi):
+            m = lp * mp.cos(psi)
+            e = m - 1
+            t = law["T"](e, e >= 0)
+            s2 = mp.sin(psi) ** 2
+            return law["U"](e) * cs * mp.cos(psi), t * cs ** 3 / lp * s2, t * cs / lp * (1 - cs ** 2 * s2)
+
+        W = mp.quad(lambda x: parts(x)[0], pts)
+        Ja = mp.quad(lambda x: parts(x)[1], pts)
+        Jt = mp.quad(lambda x: parts(x)[2], pts)
+        # buckled where l_phi cos psi < 1: c > c_k = cs sin psi_k
+        fb = 1 - cs * mp.sqrt(1 - 1 / lp2) if lp > 1 else mp.mpf(1)
+        return [W, Ja, Jt, fb]
+
+    cache = {}
+
+    def f(phi):
+        if phi not in cache:
+            cache[phi] = at(phi)
+        return cache[phi]
+
+    rng = [mp.mpf(0)]
+    if (l0 - 1) * (l1 - 1) < 0:
+        rng.append(mp.acos(mp.sqrt((1 - l1 ** 2) / (l0 ** 2 - l1 ** 2))))
+    rng.append(mp.pi / 2)
+    k = 2 / mp.pi
+    W = k * mp.quad(lambda x: f(x)[0], rng)
+    I2 = k * mp.quad(lambda x: f(x)[1], rng)
+    I0 = k * mp.quad(lambda x: f(x)[2] * mp.cos(x) ** 2, rng)
+    I1 = k * mp.quad(lambda x: f(x)[2] * mp.sin(x) ** 2, rng)
+    fb = k * mp.quad(lambda x: f(x)[3], rng)
+    return [W, I0, I1, I2, fb]
+
+
+# Principal stretches with a tiny one (stretch thinning with y held, F = diag(lz, 1, lx), and
+# others), the paper's law; the kernel's principal_stretches.  The last stretch is the tiny one.
+STRETCHES = [
+    # (law, stretches, validated at dps 24)
+    ("paper_0.05_0.3", (1.272, 1.0, 1e-3), True),
+    ("paper_0.05_0.3", (1.272, 1.0, 1e-8), False),
+    ("paper_0.05_0.3", (1.272, 1.0, 1e-200), False),
+    ("paper_0.05_0.3", (1.0 + 0.3 * 0.999, 1.0, 1e-8), False),
+    ("paper_0.05_0.3", (1.272, 0.9, 1e-8), False),
+]
+# The free uniaxial case F = diag(lz, lx, lx) at a tiny lx (axisymmetric, log-divergent I_x).
+STRETCHES_AXI = [
+    ("paper_0.05_0.3", 1.272, 1e-6),
+    ("paper_0.05_0.3", 1.272, 1e-12),
+    ("paper_0.05_0.3", 1.272, 1e-200),
+    ("paper_0.05_0.3", 1.0 + 0.3 * 0.999, 1e-8),
+]
+
+
+def stretch_case(k):
+    """Case k of STRETCHES then STRETCHES_AXI, as a JSON record (thin: dps 20, validated at 24
+    where flagged; the axisymmetric ones tanh-sinh at 30 validated by Gauss-Legendre at 40).
+    The 1e-12 tests need far fewer digits than 20; thin's nested tanh-sinh takes minutes."""
+    if k < len(STRETCHES):
+        name, st, check = STRETCHES[k]
+        law = make(name)
+        mp.mp.dps = 20
+        r = thin(law, st)
+        c = {"kind": "stretches", "kernel": "virial", "stretches": [repr(x) for x in st],
+             "energy": s(r[0]), "i": [s(x) for x in r[1:4]], "fb": s(r[4]), "dps": 20}
+        if check:
+            mp.mp.dps = 24
+            d = digits(r, thin(law, st))
+            assert d >= 17, (name, st, d)
+            c["digits"] = round(d, 1)
+    else:
+        name, lz, lx = STRETCHES_AXI[k - len(STRETCHES)]
+        law = make(name)
+        res = []
+        for dps, gl in ((30, False), (40, True)):
+            mp.mp.dps = dps
+            la2, lt2 = mp.mpf(lz) ** 2, mp.mpf(lx) ** 2
+            res.append(inner(law, 1, la2, lt2, gl=gl, AB=(la2 - 1, lt2 - 1)))
+        r, v = res
+        d = digits(r, v)
+        assert d >= 20, (name, lz, lx, d)
+        c = {"kind": "stretches", "kernel": "virial", "stretches": [repr(lz), repr(lx), repr(lx)],
+             "energy": s(r[0]), "i": [s(r[1]), s(r[2] / 2), s(r[2] / 2)], "fb": s(r[3]),
+             "digits": round(d, 1)}
+    c.update(law_json(name))
+    return c
+
+
+def only_stretches(ks=None):
+    """Recompute the 'stretches' cases of an existing file (``--only-stretches [k ...]``: only
+    cases k, printed, for running them in parallel; ``--merge FILE...`` stores such outputs)."""
+    n = len(STRETCHES) + len(STRETCHES_AXI)
+    recs = [stretch_case(k) for k in (ks if ks is not None else range(n))]
+    if ks is not None:
+        for c in recs:
+            print(json.dumps(c), flush=True)
+        return
+    merge(recs)
+
+
+def merge(recs):
+    with open(OUT) as fh:
+        data = json.load(fh)
+    data["cases"] = [c for c in data["cases"] if c["kind"] != "stretches"] + recs
+    with open(OUT, "w") as fh:
+        json.dump(data, fh, indent=1)
+        fh.write("\n")
+
 if __name__ == "__main__":
     import sys
     if sys.argv[1:] == ["--only-general"]:
         only_general()
+    elif sys.argv[1:2] == ["--only-stretches"]:
+        only_stretches([int(k) for k in sys.argv[2:]] if sys.argv[2:] else None)
+    elif sys.argv[1:2] == ["--merge"]:
+        recs = []
+        for fn in sys.argv[2:]:
+            with open(fn) as fh:
+                recs += [json.loads(x) for x in fh if x.startswith("{")]
+        merge(recs)
     else:
         main()

@@ -50,11 +50,12 @@ const INNER_RTOL: f64 = 1e-10;
 /// Relative accuracy of the outer (phi) average.
 const OUTER_RTOL: f64 = 2e-14;
 /// Target of `exp(-a N)` for the a-priori trapezoidal count of the outer average
-/// (`trapezoid_intervals`). The bound's singularities are branch points (`c0 ~ E_t^(1/2)` in
-/// `fb`, `E_t^(3/2)` in the stresses), whose Fourier coefficients carry an extra algebraic
-/// decay: at the bench case (`0.15, -0.05, -0.2`, 14 nodes) the errors are `<= 4e-16` of the
-/// references' norms, where the bound says `1e-13`.
-const OUTER_TOL: f64 = 1e-13;
+/// (`trapezoid_intervals`), without a margin on `a`: the singularities are branch points
+/// (`c0 ~ E_t^(1/2)` in `fb`, `E_t^(3/2)` in the stresses) of bounded size. Measured: at
+/// `(0.2, 0.1, -0.3)` the error is `exp(-a N)` itself (`a = 1.70`: `3.8e-13` of the norm at
+/// `N = 18`, `1e-14` at 20), at the bench case `(0.15, -0.05, -0.2)` (`a = 1.155`) it is below
+/// `4e-16` from `N = 26`. `1e-15` takes 16 nodes there (it was 18 with `exp(-0.9 a N)`).
+const OUTER_TOL: f64 = 1e-15;
 /// Largest number of trapezoidal outer nodes before the adaptive fallback.
 const TRAPEZOID_MAX: usize = 256;
 
@@ -357,7 +358,7 @@ fn fixed_orders(
 /// `|Im theta| = acosh(|(E_s - Ebar)/dE|)`; the trapezoidal rule with `N` nodes per period of
 /// a periodic function analytic in the strip `|Im theta| < a` converges like `exp(-a N)`
 /// (Trefethen and Weideman, SIAM Review 56 (2014), Thm 3.2: error `<= 4 pi M/(exp(a N) - 1)`).
-/// The count is sized for `exp(-a N) <= 1e-13` (`OUTER_TOL`); `n` intervals on `[0, pi/2]` of the even
+/// The count is sized for `exp(-a N) <= 1e-15` (`OUTER_TOL`); `n` intervals on `[0, pi/2]` of the even
 /// `pi`-periodic integrand are `N = 2n` nodes per period `2 pi` of `theta`.
 ///
 /// `with_m0 = false` leaves out `E_t = -1`: the taut cap `[c0, 1]` about a stretched axis (the
@@ -386,6 +387,7 @@ fn trapezoid_intervals(
     }
     let nodes = -(OUTER_TOL.ln()) / a;
     let n = (0.5 * nodes).ceil().max(4.0);
+
 
     if n <= TRAPEZOID_MAX as f64 {
         Some(n as usize)
