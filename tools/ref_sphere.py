@@ -504,6 +504,32 @@ def thin(law, stretches):
     return [W, I0, I1, I2, fb]
 
 
+def axi_thin(law, lz, lx, gl=False):
+    """[W, J_a, J_t, fb] (virial) of diag(lz, lx, lx) with a tiny lx: c = a sinh(t),
+    a = lx/k, k = sqrt(lz^2 - lx^2), so |m| = lx cosh(t) and dc/|m| = dt/k (the layer of width
+    lx/lz at c = 0 becomes the interval [0, asinh(1/a)] of length ln(2 lz/lx)); cut at the
+    crossover (lx cosh t = 1) and every unit of t."""
+    lz, lx = mp.mpf(lz), mp.mpf(lx)
+    k = mp.sqrt(lz ** 2 - lx ** 2)
+    a = lx / k
+    tmax = mp.asinh(1 / a)
+    t0 = mp.acosh(1 / lx)
+    pts = sorted(set([mp.mpf(j) for j in range(int(tmax) + 1)] + [t0, tmax]))
+    pts = [x for x in pts if x <= tmax]
+
+    def parts(t):
+        c = a * mp.sinh(t)
+        m = lx * mp.cosh(t)
+        e = m - 1
+        tt = law["T"](e, t > t0)
+        return law["U"](e) * a * mp.cosh(t), tt * c * c / k, tt * (1 - c * c) / k
+
+    W = quad(lambda t: parts(t)[0], pts, gl)
+    Ja = quad(lambda t: parts(t)[1], pts, gl)
+    Jt = quad(lambda t: parts(t)[2], pts, gl)
+    return [W, Ja, Jt, a * mp.sinh(t0)]
+
+
 # Principal stretches with a tiny one (stretch thinning with y held, F = diag(lz, 1, lx), and
 # others), the paper's law; the kernel's principal_stretches.  The last stretch is the tiny one.
 STRETCHES = [
@@ -525,7 +551,7 @@ STRETCHES_AXI = [
 
 def stretch_case(k):
     """Case k of STRETCHES then STRETCHES_AXI, as a JSON record (thin: dps 20, validated at 24
-    where flagged; the axisymmetric ones tanh-sinh at 30 validated by Gauss-Legendre at 40).
+    where flagged; the axisymmetric ones by axi_thin, tanh-sinh at 30 validated by Gauss-Legendre at 40).
     The 1e-12 tests need far fewer digits than 20; thin's nested tanh-sinh takes minutes."""
     if k < len(STRETCHES):
         name, st, check = STRETCHES[k]
@@ -545,8 +571,7 @@ def stretch_case(k):
         res = []
         for dps, gl in ((30, False), (40, True)):
             mp.mp.dps = dps
-            la2, lt2 = mp.mpf(lz) ** 2, mp.mpf(lx) ** 2
-            res.append(inner(law, 1, la2, lt2, gl=gl, AB=(la2 - 1, lt2 - 1)))
+            res.append(axi_thin(law, lz, lx, gl=gl))
         r, v = res
         d = digits(r, v)
         assert d >= 20, (name, lz, lx, d)

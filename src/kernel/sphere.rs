@@ -766,7 +766,18 @@ fn principal_core<L: FiberLaw, D: Number>(
         return Ok(out);
     }
     let split = split.filter(|_| smin < 0.25 || rmax >= 0.05);
-    let mut out = principal_outer(law, kernel, big, sq, axis, b, c, split)?;
+    let mut out = match (split, zero_axis(&r)) {
+        (Some(eta), Some(z)) => {
+            // Split with a zero principal strain: about the stretched one (module docs).
+            let (p, n) = if r[(z + 1) % 3] > 0.0 {
+                ((z + 1) % 3, (z + 2) % 3)
+            } else {
+                ((z + 2) % 3, (z + 1) % 3)
+            };
+            zero_strain_split(law, kernel, big, sq, p, z, n, eta)?
+        }
+        _ => principal_outer(law, kernel, big, sq, axis, b, c, split)?,
+    };
     if let Some(eta) = split {
         let [wb, i0, i1, i2] = buckled_sphere(eta, sq);
         out.energy += wb;
@@ -1037,6 +1048,103 @@ fn zero_strain_outer<L: FiberLaw, D: Number>(
     out.i[b] = sum[2] * k;
     out.i[c] = sum[3] * k;
     out.fb = sum[4] * k;
+    Ok(out)
+}
+
+/// The split averages (`inner_with` with `minus_buckled`) when the strain `b` is exactly zero,
+/// `axis` is stretched and `c` compressed (stretch thinning with a held direction). About the
+/// stretched axis `E_t(phi) = E_c sin^2 phi`: the crossover cone `c0 = sqrt(-E_t/(E_a - E_t))`
+/// is `sin phi` times an analytic function, so the inner integrals over the taut cap `[c0, 1]`
+/// are analytic in `phi` on the closed `[0, pi/2]` (the cone reaches the equator at `phi = 0`,
+/// which makes them `|phi|^3`-like across it, the end of the range: no trapezoidal rule, but
+/// Gauss–Legendre on `[0, pi/2]`). The cap keeps `|m| >= 1`, so a vanishing stretch `c` is no
+/// singularity; the remaining ones are `E_t = E_a` and `E_t = E*` at imaginary `phi`. The rule
+/// is sized by their Bernstein ellipse (`(rho^0.9)^(-2n) <= 1e-15`), on panels halved until
+/// each takes at most 32 nodes. The lock layer at the axis (`c = 1`) stays the inner panels'.
+#[allow(clippy::too_many_arguments)]
+fn zero_strain_split<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    big: [D; 3],
+    sq: [D; 3],
+    axis: usize,
+    b: usize,
+    c: usize,
+    eta: f64,
+) -> Result<SphereAverages<D>, FiberError> {
+    let ec = big[c].re();
+    let mut sing: Vec<(f64, f64)> = Vec::with_capacity(2);
+    let mut es_list = vec![big[axis].re()];
+    if let Some(es) = law.lock_strain() {
+        es_list.push(es * (2.0 + es));
+    }
+    for es in es_list {
+        let q = es / ec; // sin^2 phi at the singularity
+        if q < 0.0 {
+            sing.push((0.0, (-q).sqrt().asinh()));
+        } else if q > 1.0 {
+            sing.push((std::f64::consts::FRAC_PI_2, q.sqrt().acosh()));
+        } else {
+            // A real singularity inside: not this configuration.
+            return principal_outer(law, kernel, big, sq, axis, b, c, Some(eta));
+        }
+    }
+    let need = |lo: f64, hi: f64| {
+        let rho = sing
+            .iter()
+            .map(|&(x, y)| bernstein_rho(lo, hi, x, y))
+            .fold(f64::INFINITY, f64::min);
+        if rho.is_infinite() {
+            0.0
+        } else {
+            (-FIXED_TOL.ln()) / (2.0 * ELLIPSE_MARGIN * rho.ln())
+        }
+    };
+    let mut panels = vec![(0.0, std::f64::consts::FRAC_PI_2)];
+    let mut done: Vec<(f64, f64, usize)> = Vec::new();
+    while let Some((lo, hi)) = panels.pop() {
+        let n = need(lo, hi);
+        if n <= 32.0 || done.len() + panels.len() > 60 {
+            let m = GL_ORDERS
+                .iter()
+                .copied()
+                .find(|&m| m as f64 >= n)
+                .unwrap_or(64)
+                .max(12);
+            done.push((lo, hi, m));
+        } else {
+            let mid = 0.5 * (lo + hi);
+            panels.push((lo, mid));
+            panels.push((mid, hi));
+        }
+    }
+    let mut sum = [D::zero(); 5];
+    for (lo, hi, order) in done {
+        let (half, mid) = (0.5 * (hi - lo), 0.5 * (hi + lo));
+        for &(x, wt) in gauss_legendre(order) {
+            let phi = mid + half * x;
+            let (s, co) = phi.sin_cos();
+            let (c2, s2) = (co * co, s * s);
+            // E_t = E_b cos^2 + E_c sin^2 with E_b = 0 (kept for its dual part).
+            let et = big[b] * c2 + big[c] * s2;
+            let lt2 = sq[b] * c2 + sq[c] * s2;
+            let [w, ja, jt, fb] =
+                inner_with(law, kernel, big[axis], et, sq[axis], lt2, true, Some(eta))?;
+            let v = [w, ja, jt * c2, jt * s2, fb];
+            for k in 0..5 {
+                sum[k] += v[k] * (half * wt);
+            }
+        }
+    }
+    let k = std::f64::consts::FRAC_2_PI;
+    let mut out = SphereAverages {
+        energy: sum[0] * k,
+        i: [D::zero(); 3],
+        fb: sum[4] * k,
+    };
+    out.i[axis] = sum[1] * k;
+    out.i[b] = sum[2] * k;
+    out.i[c] = sum[3] * k;
     Ok(out)
 }
 
