@@ -11,9 +11,9 @@ mod common;
 use common::{AD_FD_RTOL, STRESS_RTOL, load, num, rel};
 use fibernet::kernel::Kernel;
 use fibernet::kernel::general::{Dim, Rheometer, principal_averages, rheometer, stress_state};
-use fibernet::kernel::sphere::{axisymmetric, principal};
+use fibernet::kernel::sphere::{axisymmetric, principal, principal_stretches};
 use fibernet::{AnyLaw, FiberError, LinearLaw, PaperLaw, SaenopyLaw};
-use num_dual::{Dual64, first_derivative};
+use num_dual::{Dual64, DualNum, first_derivative};
 use serde_json::Value;
 
 fn law_of(c: &Value) -> AnyLaw {
@@ -403,4 +403,158 @@ fn tiny_and_huge_strains() {
     // fb = c0, c0^2 = -E_t/(E_a - E_t) (the buckled cone about the transverse plane).
     let (ea, et) = (1e3f64 * (1e3 + 2.0), -0.75);
     assert!(rel(r.fb, (-et / (ea - et)).sqrt()) < 1e-14, "{}", r.fb);
+}
+
+#[test]
+fn tiny_stretches_match_reference() {
+    // Stretch thinning F = diag(lz, 1, lx) and others with one tiny stretch (down to 1e-200,
+    // given as stretches), and the free uniaxial diag(lz, lx, lx) at a tiny lx, against
+    // tools/ref_sphere.py (thin, axi_thin: methods with the axis singularity mapped away,
+    // independent of the kernel's closed form). Where the strain l - 1 is exact in double the
+    // strain entry point `principal` is checked too.
+    let cs = cases("stretches");
+    assert!(cs.len() >= 9, "{} cases", cs.len());
+    let mut worst = Worst(0.0, String::new());
+    for c in &cs {
+        let law = law_of(c);
+        let l = strs(c, "stretches");
+        let l = [l[0], l[1], l[2]];
+        let want = strs(c, "i");
+        let scale = want.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        let mut check = |r: fibernet::kernel::sphere::SphereAverages<f64>, how: &str| {
+            worst.see(rel(r.energy, num(c, "energy").unwrap()), || {
+                format!("{how} energy {c}")
+            });
+            worst.see((r.fb - num(c, "fb").unwrap()).abs(), || {
+                format!("{how} fb {c}")
+            });
+            for k in 0..3 {
+                worst.see(((r.i[k] - want[k]) / scale).abs(), || {
+                    format!("{how} i[{k}] {c}: {} vs {}", r.i[k], want[k])
+                });
+            }
+        };
+        let t = std::time::Instant::now();
+        let r = principal_stretches(&law, Kernel::Virial, l).unwrap();
+        let dt = t.elapsed().as_secs_f64();
+        eprintln!("{l:?}: {dt:.2e} s");
+        check(r, "stretches");
+        if l.iter().all(|&x| x >= 1e-8) {
+            check(
+                principal(&law, Kernel::Virial, l.map(|x| x - 1.0)).unwrap(),
+                "strains",
+            );
+        }
+    }
+    worst.check(STRESS_RTOL);
+}
+
+#[test]
+fn tiny_stretch_is_fast_and_converges_to_its_limit() {
+    // One stretch in [1e-300, 0.05], the others moderate, up to the lock (X = 0.999): an answer
+    // well under a second even on a loaded machine (about 1e-4 s, 1e-3 s at X = 0.999), finite,
+    // and I_x(lx) approaching I_x(0) linearly (|I(lx) - I(1e-300)| <= C lx, virial kernel).
+    let law = PaperLaw::new(0.05, 0.3).unwrap();
+    for lz in [1.0001, 1.1, 1.272, 1.0 + 0.3 * 0.999] {
+        for ly in [1.0, 0.9, 1.1, f64::NAN] {
+            let at = |lx: f64| {
+                let ly = if ly.is_nan() { lx } else { ly };
+                let t = std::time::Instant::now();
+                let r = principal_stretches(&law, Kernel::Virial, [lz, ly, lx]).unwrap();
+                let dt = t.elapsed().as_secs_f64();
+                assert!(dt < 0.5, "{dt} s at {lz} {ly} {lx}");
+                assert!(r.energy.is_finite() && r.i.iter().all(|x| x.is_finite()));
+                r
+            };
+            let lim = at(1e-300);
+            for lx in [0.05, 1e-3, 1e-6, 1e-12, 1e-100] {
+                let r = at(lx);
+                if !ly.is_nan() {
+                    let norm = lim.i.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+                    let d = (r.i[2] - lim.i[2]).abs() / norm;
+                    assert!(d <= 10.0 * lx + 1e-13, "{lz} {ly} {lx}: {d:e}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn tiny_stretch_dual_derivatives_match_central_differences() {
+    // The held solver's derivatives: d/dx with lx = exp(x) and d/dlz of (I_z, I_y, I_x) by Dual64
+    // through principal_stretches, against central differences (x = ln lx).
+    let law = PaperLaw::new(0.05, 0.3).unwrap();
+    for (lz, lx) in [(1.272, 1e-3), (1.272, 1e-8), (1.2, 1e-12)] {
+        let x0 = f64::ln(lx);
+        let f = |lz: f64, x: f64| {
+            principal_stretches(&law, Kernel::Virial, [lz, 1.0, x.exp()]).unwrap()
+        };
+        for k in 0..3 {
+            let (_, dx) = first_derivative(
+                |x: Dual64| {
+                    principal_stretches(
+                        &law,
+                        Kernel::Virial,
+                        [Dual64::from(lz), Dual64::from(1.0), x.exp()],
+                    )
+                    .unwrap()
+                    .i[k]
+                },
+                x0,
+            );
+            let h = 1e-3;
+            let fd = (f(lz, x0 + h).i[k] - f(lz, x0 - h).i[k]) / (2.0 * h);
+            let scale = f(lz, x0).i.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+            assert!(
+                (dx - fd).abs() <= 1e-6 * scale + 1e-6 * fd.abs(),
+                "dI_{k}/dx at {lz} {lx}: AD {dx:e} vs FD {fd:e}"
+            );
+            let (_, dz) = first_derivative(
+                |z: Dual64| {
+                    principal_stretches(
+                        &law,
+                        Kernel::Virial,
+                        [z, Dual64::from(1.0), Dual64::from(lx)],
+                    )
+                    .unwrap()
+                    .i[k]
+                },
+                lz,
+            );
+            let h = 1e-5;
+            let fd = (f(lz + h, x0).i[k] - f(lz - h, x0).i[k]) / (2.0 * h);
+            assert!(
+                rel(dz, fd) < AD_FD_RTOL || (dz - fd).abs() < 1e-8,
+                "dI_{k}/dlz at {lz} {lx}: AD {dz:e} vs FD {fd:e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn unit_kernel_refuses_a_vanishing_stretch() {
+    // Its averages diverge logarithmically as a stretch vanishes: a typed error, at once.
+    let law = PaperLaw::new(0.05, 0.3).unwrap();
+    for l in [
+        [1.272, 1.0, 1e-6],
+        [1.272, 1.0, 1e-300],
+        [1.272, 1e-13, 1e-13],
+    ] {
+        let t = std::time::Instant::now();
+        let r = principal_stretches(&law, Kernel::Unit, l);
+        assert!(
+            matches!(
+                r,
+                Err(FiberError::OutOfRange {
+                    name: "stretch",
+                    ..
+                })
+            ),
+            "{r:?}"
+        );
+        assert!(t.elapsed().as_secs_f64() < 0.1);
+    }
+    // Above the floor it answers.
+    assert!(principal_stretches(&law, Kernel::Unit, [1.272, 1.0, 1e-3]).is_ok());
+    assert!(principal_stretches(&law, Kernel::Unit, [1.272, 1e-10, 1e-10]).is_ok());
 }

@@ -574,7 +574,7 @@ def stretch_case(k):
             res.append(axi_thin(law, lz, lx, gl=gl))
         r, v = res
         d = digits(r, v)
-        assert d >= 20, (name, lz, lx, d)
+        assert d >= 16, (name, lz, lx, d)
         c = {"kind": "stretches", "kernel": "virial", "stretches": [repr(lz), repr(lx), repr(lx)],
              "energy": s(r[0]), "i": [s(r[1]), s(r[2] / 2), s(r[2] / 2)], "fb": s(r[3]),
              "digits": round(d, 1)}

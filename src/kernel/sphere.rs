@@ -221,8 +221,7 @@ fn inner_with<L: FiberLaw, D: Number>(
             let mut r = [D::zero(); 3];
             for k in 0..n - 1 {
                 let (lo, hi) = (breaks[k], breaks[k + 1]);
-                if hi.re() <= lo.re()
-                    || (minus_buckled.is_some() && !taut_piece(lo.re(), hi.re()))
+                if hi.re() <= lo.re() || (minus_buckled.is_some() && !taut_piece(lo.re(), hi.re()))
                 {
                     continue;
                 }
@@ -387,7 +386,6 @@ fn trapezoid_intervals(
     }
     let nodes = -(OUTER_TOL.ln()) / a;
     let n = (0.5 * nodes).ceil().max(4.0);
-
 
     if n <= TRAPEZOID_MAX as f64 {
         Some(n as usize)
@@ -594,16 +592,43 @@ fn axisymmetric_inner<L: FiberLaw, D: Number>(
 ) -> Result<[D; 4], FiberError> {
     validate(law, &[ea, et, et])?;
     let (la, lt) = (ea + 1.0, et + 1.0);
-    inner_with(
+    axisymmetric_split(
         law,
         kernel,
-        ea * (ea + 2.0),
-        et * (et + 2.0),
-        la * la,
-        lt * lt,
+        [ea * (ea + 2.0), et * (et + 2.0)],
+        [la, lt],
         with_energy,
-        None,
     )
+}
+
+/// `[W, J_a, J_t, fb]` of the axisymmetric `E = [E_a, E_t]`, `l = [l_a, l_t]`: with a squared
+/// stretch below `1/4`, a law with a linear buckled branch and the virial kernel, the split of
+/// [`principal_core`] (closed form of the continued buckled branch by [`buckled_axisymmetric`]
+/// plus the taut pieces), which is exact at a vanishing transverse stretch (the panels on the
+/// layer of width `l_t/l_a` at `c = 0` lost `2e-12` at `l_t = 1e-6` and `8e-7` at `1e-12`
+/// against `axi_thin` of tools/ref_sphere.py); else [`inner_with`] as it is.
+fn axisymmetric_split<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    big: [D; 2],
+    l: [D; 2],
+    with_energy: bool,
+) -> Result<[D; 4], FiberError> {
+    let (la2, lt2) = (l[0] * l[0], l[1] * l[1]);
+    let (a2, t2) = (la2.re(), lt2.re());
+    let split = match (kernel, law.buckled_linear_stiffness()) {
+        (Kernel::Virial, Some(eta)) if !law.adaptive_quadrature() => Some(eta),
+        _ => None,
+    }
+    .filter(|_| a2.min(t2) < 0.25 && (a2 - t2).abs() > 0.1 * a2.max(t2));
+    let mut r = inner_with(law, kernel, big[0], big[1], la2, lt2, with_energy, split)?;
+    if let Some(eta) = split {
+        let [wb, ia, it] = buckled_axisymmetric(eta, l[0], l[1]);
+        r[0] += wb;
+        r[1] += ia;
+        r[2] += it * 2.0;
+    }
+    Ok(r)
 }
 
 /// The averages of a deformation with principal strains `e = [e1, e2, e3]` (any order): one
@@ -733,36 +758,16 @@ fn principal_core<L: FiberLaw, D: Number>(
     let rmax = r.iter().fold(0.0f64, |a, x| a.max(x.abs()));
     let smin = lmin * lmin;
     if axisymmetric {
-        let (la2, lt2) = (sq[axis].re(), sq[b].re());
-        let k2 = (la2 - lt2).abs();
+        let [w, ja, jt, fb] =
+            axisymmetric_split(law, kernel, [big[axis], big[b]], [l[axis], l[b]], true)?;
         let mut out = SphereAverages {
-            energy: D::zero(),
+            energy: w,
             i: [D::zero(); 3],
-            fb: D::zero(),
+            fb,
         };
-        let split = split.filter(|_| smin < 0.25 && k2 > 0.1 * la2.max(lt2));
-        let [w, ja, jt, fb] = inner_with(
-            law,
-            kernel,
-            big[axis],
-            big[b],
-            sq[axis],
-            sq[b],
-            true,
-            split,
-        )?;
-        out.energy = w;
         out.i[axis] = ja;
         out.i[b] = jt * 0.5;
         out.i[c] = jt * 0.5;
-        out.fb = fb;
-        if let Some(eta) = split {
-            let [wb, ia, it] = buckled_axisymmetric(eta, l[axis], l[b]);
-            out.energy += wb;
-            out.i[axis] += ia;
-            out.i[b] += it;
-            out.i[c] += it;
-        }
         return Ok(out);
     }
     let split = split.filter(|_| smin < 0.25 || rmax >= 0.05);
