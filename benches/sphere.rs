@@ -4,7 +4,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use fibernet::kernel::Kernel;
-use fibernet::kernel::sphere::{axisymmetric, principal};
+use fibernet::kernel::sphere::{axisymmetric, principal, principal_stretches};
 use fibernet::problems::uniaxial_sphere::solve_uniaxial_sphere;
 use fibernet::{PaperLaw, SaenopyLaw, Stretch};
 use num_dual::Dual64;
@@ -39,6 +39,9 @@ fn sphere(c: &mut Criterion) {
     });
     c.bench_function("sphere/general f64", |b| {
         b.iter(|| principal(&law, Kernel::Virial, black_box([0.15, -0.05, -0.2])).unwrap())
+    });
+    c.bench_function("sphere/held lx = 1e-6 (diag(1.272, 1, lx))", |b| {
+        b.iter(|| principal_stretches(&law, Kernel::Virial, black_box([1.272, 1.0, 1e-6])).unwrap())
     });
     let sae = SaenopyLaw::new(1645.0, Some(0.0008), Some(0.0075), Some(0.033)).unwrap();
     c.bench_function("sphere/axisymmetric saenopy collagen", |b| {

@@ -439,7 +439,9 @@ fn tiny_stretches_match_reference() {
         let dt = t.elapsed().as_secs_f64();
         eprintln!("{l:?}: {dt:.2e} s");
         check(r, "stretches");
-        if l.iter().all(|&x| x >= 1e-8) {
+        // The strain entry where l - 1 carries the stretch exactly (at lx = 1e-8 it moves lx by
+        // 1e-8 of itself, and the log-divergent I_x with it).
+        if l.iter().all(|&x| (x - 1.0) + 1.0 == x) {
             check(
                 principal(&law, Kernel::Virial, l.map(|x| x - 1.0)).unwrap(),
                 "strains",

@@ -30,7 +30,21 @@
 //! taken by the trapezoidal rule on `[0, pi/2]` with doubling (spectrally accurate). The axis is
 //! the stretch whose `E_i` differs in sign from the other two, so that the crossover cone exists
 //! for every `phi` and moves smoothly with it (no cone opening at some `phi` to make the
-//! outer integrand non-smooth).
+//! outer integrand non-smooth). The number of trapezoidal nodes is set a priori from the
+//! analytic strip (`trapezoid_intervals`); the doubling trapezoid and adaptive panels remain the
+//! fallbacks.
+//!
+//! **Split** (a law whose buckled branch is linear, `T = eta e`, the virial kernel; used at a
+//! squared stretch below `1/4` and on the general path at strains above `0.05`): the buckled
+//! branch continued over the whole sphere is averaged in closed form (`buckled_sphere`: Carlson's
+//! `R_F`, `R_D`; `buckled_axisymmetric`: elementary, from the stretches themselves), and the
+//! quadratures take only the difference on the taut pieces, where `|m| >= 1`. The `1/|m|` point
+//! singularity of a vanishing stretch is then entirely the closed form's, which has the finite
+//! limit (`a_i R_D(.., a_i) -> 0`) or, with two equal vanishing stretches, the logarithm; and
+//! the general case costs half the inner evaluations. With a zero principal strain the split
+//! average is taken about the stretched axis (`zero_strain_split`). [`principal_stretches`]
+//! takes stretches below `1.1e-16`, which have no strain in double. The unit kernel refuses a
+//! principal stretch below [`UNIT_MIN_STRETCH`] (its averages diverge).
 
 use crate::Number;
 use crate::error::FiberError;
