@@ -30,7 +30,21 @@
 //! taken by the trapezoidal rule on `[0, pi/2]` with doubling (spectrally accurate). The axis is
 //! the stretch whose `E_i` differs in sign from the other two, so that the crossover cone exists
 //! for every `phi` and moves smoothly with it (no cone opening at some `phi` to make the
-//! outer integrand non-smooth).
+//! outer integrand non-smooth). The number of trapezoidal nodes is set a priori from the
+//! analytic strip (`trapezoid_intervals`); the doubling trapezoid and adaptive panels remain the
+//! fallbacks.
+//!
+//! **Split** (a law whose buckled branch is linear, `T = eta e`, the virial kernel; used at a
+//! squared stretch below `1/4` and on the general path at strains above `0.05`): the buckled
+//! branch continued over the whole sphere is averaged in closed form (`buckled_sphere`: Carlson's
+//! `R_F`, `R_D`; `buckled_axisymmetric`: elementary, from the stretches themselves), and the
+//! quadratures take only the difference on the taut pieces, where `|m| >= 1`. The `1/|m|` point
+//! singularity of a vanishing stretch is then entirely the closed form's, which has the finite
+//! limit (`a_i R_D(.., a_i) -> 0`) or, with two equal vanishing stretches, the logarithm; and
+//! the general case costs half the inner evaluations. With a zero principal strain the split
+//! average is taken about the stretched axis (`zero_strain_split`). [`principal_stretches`]
+//! takes stretches below `1.1e-16`, which have no strain in double. The unit kernel refuses a
+//! principal stretch below [`UNIT_MIN_STRETCH`] (its averages diverge).
 
 use crate::Number;
 use crate::error::FiberError;
@@ -38,7 +52,7 @@ use crate::kernel::stress::Kernel;
 use crate::kinematics::MAX_STRAIN;
 use crate::law::FiberLaw;
 use crate::numeric::adaptive;
-use crate::numeric::quadrature::{GL_ORDERS, gauss_legendre};
+use crate::numeric::quadrature::{GL_ORDERS, carlson_rd, carlson_rf, gauss_legendre};
 
 /// The panel test of each inner integral: a panel is accepted when its 16-point value and the sum
 /// on its halves agree to this fraction of the integral's norm (shared by width). The accepted
@@ -49,6 +63,13 @@ use crate::numeric::quadrature::{GL_ORDERS, gauss_legendre};
 const INNER_RTOL: f64 = 1e-10;
 /// Relative accuracy of the outer (phi) average.
 const OUTER_RTOL: f64 = 2e-14;
+/// Target of `exp(-a N)` for the a-priori trapezoidal count of the outer average
+/// (`trapezoid_intervals`), without a margin on `a`: the singularities are branch points
+/// (`c0 ~ E_t^(1/2)` in `fb`, `E_t^(3/2)` in the stresses) of bounded size. Measured: at
+/// `(0.2, 0.1, -0.3)` the error is `exp(-a N)` itself (`a = 1.70`: `3.8e-13` of the norm at
+/// `N = 18`, `1e-14` at 20), at the bench case `(0.15, -0.05, -0.2)` (`a = 1.155`) it is below
+/// `4e-16` from `N = 26`. `1e-15` takes 16 nodes there (it was 18 with `exp(-0.9 a N)`).
+const OUTER_TOL: f64 = 1e-15;
 /// Largest number of trapezoidal outer nodes before the adaptive fallback.
 const TRAPEZOID_MAX: usize = 256;
 
@@ -69,19 +90,15 @@ pub struct SphereAverages<D> {
 /// `la2`, `lt2` are the squared stretches themselves (`1 + E`): when one is below `1/4`,
 /// `|m|^2 = l_a^2 c^2 + l_t^2 (1 - c^2)` is formed from them, since `1 + E_t + ...` would cancel
 /// (to nothing when `l_t^2` is below the rounding of 1), and `e = |m| - 1`.
-fn inner<L: FiberLaw, D: Number>(
-    law: &L,
-    kernel: Kernel,
-    ea_big: D,
-    et_big: D,
-    la2: D,
-    lt2: D,
-) -> Result<[D; 4], FiberError> {
-    inner_with(law, kernel, ea_big, et_big, la2, lt2, true)
-}
-
-/// [`inner`], with the energy (component 0) left at zero unless `with_energy` (the stress alone,
+///
+/// The energy (component 0) is left at zero unless `with_energy` (the stress alone,
 /// for the uniaxial solver, costs less).
+///
+/// With `minus_buckled = Some(eta)` (a law whose buckled branch is `T = eta e`, the virial
+/// kernel) the integrand is the law's minus that buckled branch continued over the whole
+/// sphere: zero on the buckled pieces (which are skipped), `(T - eta e)/|m|` and
+/// `U - eta e^2/2` on the taut ones, where `|m| >= 1`. The continued branch is averaged in closed
+/// form by the caller ([`buckled_sphere`]); `fb` is unchanged.
 #[allow(clippy::too_many_arguments)]
 fn inner_with<L: FiberLaw, D: Number>(
     law: &L,
@@ -91,6 +108,7 @@ fn inner_with<L: FiberLaw, D: Number>(
     la2: D,
     lt2: D,
     with_energy: bool,
+    minus_buckled: Option<f64>,
 ) -> Result<[D; 4], FiberError> {
     let (a, t) = (ea_big.re(), et_big.re());
     let diff = ea_big - et_big;
@@ -178,11 +196,17 @@ fn inner_with<L: FiberLaw, D: Number>(
                 g0 - diff * c2 / (lt + m)
             }
         });
-        let (tension, energy) = match (taut, with_energy) {
-            (true, true) => (e * law.taut_ratio(e, gap), law.energy_with_gap(e, gap)),
-            (true, false) => (e * law.taut_ratio(e, gap), D::zero()),
-            (false, true) => (e * law.buckled_ratio(e), law.energy(e)),
-            (false, false) => (e * law.buckled_ratio(e), D::zero()),
+        let (tension, energy) = match (taut, with_energy, minus_buckled) {
+            (false, _, Some(_)) => return [D::zero(); 3],
+            (true, true, Some(eta)) => (
+                e * (law.taut_ratio(e, gap) - eta),
+                law.energy_with_gap(e, gap) - e * e * (0.5 * eta),
+            ),
+            (true, false, Some(eta)) => (e * (law.taut_ratio(e, gap) - eta), D::zero()),
+            (true, true, None) => (e * law.taut_ratio(e, gap), law.energy_with_gap(e, gap)),
+            (true, false, None) => (e * law.taut_ratio(e, gap), D::zero()),
+            (false, true, None) => (e * law.buckled_ratio(e), law.energy(e)),
+            (false, false, None) => (e * law.buckled_ratio(e), D::zero()),
         };
         let f = if unit { tension / mm } else { tension / m };
         [energy, f * c2, f * s2]
@@ -206,11 +230,13 @@ fn inner_with<L: FiberLaw, D: Number>(
             diff.re(),
             lock_big.map(|l| l - et_big.re()),
             taut_piece,
+            minus_buckled.is_some(),
         ) {
             let mut r = [D::zero(); 3];
             for k in 0..n - 1 {
                 let (lo, hi) = (breaks[k], breaks[k + 1]);
-                if hi.re() <= lo.re() {
+                if hi.re() <= lo.re() || (minus_buckled.is_some() && !taut_piece(lo.re(), hi.re()))
+                {
                     continue;
                 }
                 let top = k == n - 2;
@@ -267,7 +293,9 @@ const FIXED_TOL: f64 = 1e-15;
 fn bernstein_rho(lo: f64, hi: f64, x: f64, y: f64) -> f64 {
     let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
     let (zx, zy) = ((x - mid) / half, y / half);
-    let a = 0.5 * ((zx - 1.0).hypot(zy) + (zx + 1.0).hypot(zy));
+    // Moderate arguments: sqrt of the sums of squares (libm's hypot costs ten times more).
+    let zy2 = zy * zy;
+    let a = 0.5 * (((zx - 1.0) * (zx - 1.0) + zy2).sqrt() + ((zx + 1.0) * (zx + 1.0) + zy2).sqrt());
     a + (a * a - 1.0).max(0.0).sqrt()
 }
 
@@ -288,11 +316,12 @@ fn fixed_orders(
     diff: f64,
     lock_rel: Option<f64>,
     taut_piece: impl Fn(f64, f64) -> bool,
+    taut_only: bool,
 ) -> Option<[usize; 3]> {
     let mut orders = [8usize; 3];
     for (k, w) in breaks.windows(2).enumerate() {
         let (lo, hi) = (w[0], w[1]);
-        if hi <= lo {
+        if hi <= lo || (taut_only && !taut_piece(lo, hi)) {
             continue;
         }
         let mut rho = f64::INFINITY;
@@ -342,15 +371,24 @@ fn fixed_orders(
 /// `|Im theta| = acosh(|(E_s - Ebar)/dE|)`; the trapezoidal rule with `N` nodes per period of
 /// a periodic function analytic in the strip `|Im theta| < a` converges like `exp(-a N)`
 /// (Trefethen and Weideman, SIAM Review 56 (2014), Thm 3.2: error `<= 4 pi M/(exp(a N) - 1)`).
-/// The count is sized for `exp(-0.9 a N) <= 1e-15`; `n` intervals on `[0, pi/2]` of the even
+/// The count is sized for `exp(-a N) <= 1e-15` (`OUTER_TOL`); `n` intervals on `[0, pi/2]` of the even
 /// `pi`-periodic integrand are `N = 2n` nodes per period `2 pi` of `theta`.
-fn trapezoid_intervals(ea: f64, eb: f64, ec: f64, lock_big: Option<f64>) -> Option<usize> {
+///
+/// `with_m0 = false` leaves out `E_t = -1`: the taut cap `[c0, 1]` about a stretched axis (the
+/// only piece of the split integrand, `inner_with`) keeps `|m| >= 1` there.
+fn trapezoid_intervals(
+    ea: f64,
+    eb: f64,
+    ec: f64,
+    lock_big: Option<f64>,
+    with_m0: bool,
+) -> Option<usize> {
     let (mean, half) = (0.5 * (eb + ec), 0.5 * (eb - ec));
     if half == 0.0 {
         return Some(4);
     }
     let mut a = f64::INFINITY;
-    for es in [Some(0.0), Some(-1.0), Some(ea), lock_big]
+    for es in [Some(0.0), with_m0.then_some(-1.0), Some(ea), lock_big]
         .into_iter()
         .flatten()
     {
@@ -360,8 +398,9 @@ fn trapezoid_intervals(ea: f64, eb: f64, ec: f64, lock_big: Option<f64>) -> Opti
         }
         a = a.min(r.acosh());
     }
-    let nodes = -(FIXED_TOL.ln()) / (ELLIPSE_MARGIN * a);
+    let nodes = -(OUTER_TOL.ln()) / a;
     let n = (0.5 * nodes).ceil().max(4.0);
+
     if n <= TRAPEZOID_MAX as f64 {
         Some(n as usize)
     } else {
@@ -403,6 +442,109 @@ fn validate<L: FiberLaw, D: Number>(law: &L, strains: &[D; 3]) -> Result<(), Fib
         }
     }
     Ok(())
+}
+
+/// [`validate`] for stretches: finite, positive, below the law's lock.
+fn validate_stretches<L: FiberLaw, D: Number>(law: &L, l: &[D; 3]) -> Result<(), FiberError> {
+    const NAMES: [&str; 3] = ["l1", "l2", "l3"];
+    for (i, x) in l.iter().enumerate() {
+        let x = x.re();
+        if !x.is_finite() {
+            return Err(FiberError::NotFinite {
+                name: NAMES[i],
+                value: x,
+            });
+        }
+        if x <= 0.0 {
+            return Err(FiberError::NonPositiveStretch {
+                name: NAMES[i],
+                value: x,
+            });
+        }
+    }
+    // The strain checks (size, lock) on the stretches above 1/2, where l - 1 is exact.
+    let e: [D; 3] = std::array::from_fn(|i| {
+        if l[i].re() > 0.5 {
+            l[i] - 1.0
+        } else {
+            D::from(-0.5)
+        }
+    });
+    validate(law, &e)
+}
+
+/// `sqrt`, keeping an exact zero (with its zero derivative parts) zero.
+fn sqrt0<D: Number>(x: D) -> D {
+    if x.re() == 0.0 { x } else { x.sqrt() }
+}
+
+/// The buckled branch `T = eta e` continued over the whole sphere, virial kernel, in closed form:
+/// `[<eta e^2/2>, <eta e n_i^2/|m|>]` for the squared principal stretches `a = sq` (at most one
+/// zero). With `<|m|> = R_G(a)`, `<|m|^2> = (a_0 + a_1 + a_2)/3` and
+/// `<n_i^2/|m|> = 2 dR_G/da_i = (R_F(a) - a_i R_D(a_j, a_k, a_i)/3)/2` (Carlson; the sum over
+/// `i` is `R_F = <1/|m|>` by `sum_i a_i R_D(.., a_i) = 3 R_F`, DLMF 19.21.13), and
+/// `6 R_G = 3 z R_F - (x - z)(y - z) R_D(x, y, z) + 3 sqrt(x y/z)` with `z` the middle value
+/// (DLMF 19.21.10, no cancellation). A vanishing `a_i` leaves `a_i R_D -> 0`: the finite limit of
+/// the average at a vanishing stretch.
+fn buckled_sphere<D: Number>(eta: f64, a: [D; 3]) -> [D; 4] {
+    let rf = carlson_rf(a[0], a[1], a[2]);
+    let rd: [Option<D>; 3] = std::array::from_fn(|i| {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        (a[i].re() > 0.0).then(|| carlson_rd(a[j], a[k], a[i]))
+    });
+    let mut out = [D::zero(); 4];
+    for i in 0..3 {
+        let t = rd[i].map_or(D::zero(), |d| a[i] * d / 3.0);
+        let v = (rf - t) * 0.5;
+        out[i + 1] = (-v + 1.0 / 3.0) * eta;
+    }
+    // The middle value as z.
+    let mut idx = [0usize, 1, 2];
+    idx.sort_by(|&p, &q| a[p].re().total_cmp(&a[q].re()));
+    let (x, z, y) = (a[idx[0]], a[idx[1]], a[idx[2]]);
+    let rdz = rd[idx[1]].unwrap_or(D::zero());
+    let rg = (z * rf * 3.0 - (x - z) * (y - z) * rdz + sqrt0(x * y / z) * 3.0) / 6.0;
+    let m2 = (a[0] + a[1] + a[2]) / 3.0;
+    out[0] = (m2 - rg * 2.0 + 1.0) * (0.5 * eta);
+    out
+}
+
+/// [`buckled_sphere`] for an axisymmetric deformation, from the stretches `la` (axis) and `lt`
+/// (each transverse), by elementary functions of the stretches themselves (a transverse stretch
+/// of `1e-300` has no square in double): `[W, I_axis, I_each_transverse]`. With
+/// `|m|^2 = l_t^2 + k^2 c^2`, `k^2 = l_a^2 - l_t^2`, `G0 = int_0^1 dc/|m|`,
+/// `G2 = int_0^1 c^2/|m| dc`, `M1 = int_0^1 |m| dc`: for `k^2 > 0`, `A = ln((k + l_a)/l_t)`
+/// (`asinh(k/l_t)`), `G0 = A/k`, `G2 = l_a/(2k^2) - l_t^2 A/(2k^3)`, `M1 = l_a/2 + l_t^2 A/(2k)`;
+/// for `k^2 = -K^2 < 0`, `B = atan(K/l_a)`, `G0 = B/K`, `G2 = -l_a/(2K^2) + l_t^2 B/(2K^3)`,
+/// `M1 = l_a/2 + l_t^2 B/(2K)`. Then `I_a = eta (1/3 - G2)`, `I_t = eta (1/3 - (G0 - G2)/2)`,
+/// `W = (eta/2)(<|m|^2> - 2 M1 + 1)`. The caller keeps `|k^2|` away from zero (the forms cancel
+/// there).
+fn buckled_axisymmetric<D: Number>(eta: f64, la: D, lt: D) -> [D; 3] {
+    let k2 = (la - lt) * (la + lt);
+    let lt2 = lt * lt;
+    let (g0, g2, m1) = if k2.re() > 0.0 {
+        let k = k2.sqrt();
+        let a = (k + la).ln() - lt.ln();
+        (
+            a / k,
+            la / (k2 * 2.0) - lt2 * a / (k2 * k * 2.0),
+            la * 0.5 + lt2 * a / (k * 2.0),
+        )
+    } else {
+        let kk = (-k2).sqrt();
+        let bb = (kk / la).atan();
+        (
+            bb / kk,
+            la / (k2 * 2.0) + lt2 * bb / (-k2 * kk * 2.0),
+            la * 0.5 + lt2 * bb / (kk * 2.0),
+        )
+    };
+    let m2 = (la * la + lt2 * 2.0) / 3.0;
+    [
+        (m2 - m1 * 2.0 + 1.0) * (0.5 * eta),
+        (-g2 + 1.0 / 3.0) * eta,
+        (-(g0 - g2) * 0.5 + 1.0 / 3.0) * eta,
+    ]
 }
 
 /// The averages of an axisymmetric deformation: axial strain `ea`, transverse strain `et`
@@ -464,15 +606,43 @@ fn axisymmetric_inner<L: FiberLaw, D: Number>(
 ) -> Result<[D; 4], FiberError> {
     validate(law, &[ea, et, et])?;
     let (la, lt) = (ea + 1.0, et + 1.0);
-    inner_with(
+    axisymmetric_split(
         law,
         kernel,
-        ea * (ea + 2.0),
-        et * (et + 2.0),
-        la * la,
-        lt * lt,
+        [ea * (ea + 2.0), et * (et + 2.0)],
+        [la, lt],
         with_energy,
     )
+}
+
+/// `[W, J_a, J_t, fb]` of the axisymmetric `E = [E_a, E_t]`, `l = [l_a, l_t]`: with a squared
+/// stretch below `1/4`, a law with a linear buckled branch and the virial kernel, the split of
+/// [`principal_core`] (closed form of the continued buckled branch by [`buckled_axisymmetric`]
+/// plus the taut pieces), which is exact at a vanishing transverse stretch (the panels on the
+/// layer of width `l_t/l_a` at `c = 0` lost `2e-12` at `l_t = 1e-6` and `8e-7` at `1e-12`
+/// against `axi_thin` of tools/ref_sphere.py); else [`inner_with`] as it is.
+fn axisymmetric_split<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    big: [D; 2],
+    l: [D; 2],
+    with_energy: bool,
+) -> Result<[D; 4], FiberError> {
+    let (la2, lt2) = (l[0] * l[0], l[1] * l[1]);
+    let (a2, t2) = (la2.re(), lt2.re());
+    let split = match (kernel, law.buckled_linear_stiffness()) {
+        (Kernel::Virial, Some(eta)) if !law.adaptive_quadrature() => Some(eta),
+        _ => None,
+    }
+    .filter(|_| a2.min(t2) < 0.25 && (a2 - t2).abs() > 0.1 * a2.max(t2));
+    let mut r = inner_with(law, kernel, big[0], big[1], la2, lt2, with_energy, split)?;
+    if let Some(eta) = split {
+        let [wb, ia, it] = buckled_axisymmetric(eta, l[0], l[1]);
+        r[0] += wb;
+        r[1] += ia;
+        r[2] += it * 2.0;
+    }
+    Ok(r)
 }
 
 /// The averages of a deformation with principal strains `e = [e1, e2, e3]` (any order): one
@@ -480,7 +650,8 @@ fn axisymmetric_inner<L: FiberLaw, D: Number>(
 ///
 /// # Errors
 /// As [`axisymmetric`]; [`FiberError::NoConvergence`] when the outer average does not converge
-/// (principal stretches of extreme ratios).
+/// (principal stretches of extreme ratios); [`FiberError::OutOfRange`] for the unit kernel at a
+/// principal stretch below [`UNIT_MIN_STRETCH`] (its average diverges there).
 pub fn principal<L: FiberLaw, D: Number>(
     law: &L,
     kernel: Kernel,
@@ -492,7 +663,49 @@ pub fn principal<L: FiberLaw, D: Number>(
         e[1] * (e[1] + 2.0),
         e[2] * (e[2] + 2.0),
     ];
-    let sq: [D; 3] = std::array::from_fn(|i| (e[i] + 1.0) * (e[i] + 1.0));
+    let l: [D; 3] = std::array::from_fn(|i| e[i] + 1.0);
+    principal_core(law, kernel, big, l)
+}
+
+/// [`principal`] given the principal stretches `l` themselves instead of the strains: a stretch
+/// below `1.1e-16` (`l - 1` rounds to `-1`) is representable only so. For a stretch near one
+/// the strain form keeps more digits.
+///
+/// ```
+/// use fibernet::{PaperLaw, kernel::{Kernel, sphere::principal_stretches}};
+/// let law = PaperLaw::new(0.05, 0.3).unwrap();
+/// // Stretch thinning with a held y at lx = 1e-200: the virial averages have a finite limit.
+/// let s = principal_stretches(&law, Kernel::Virial, [1.272, 1.0, 1e-200]).unwrap();
+/// assert!(s.i[2] < 0.0 && s.i[2] > -1e-3);
+/// ```
+///
+/// # Errors
+/// As [`principal`].
+pub fn principal_stretches<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    l: [D; 3],
+) -> Result<SphereAverages<D>, FiberError> {
+    validate_stretches(law, &l)?;
+    let big: [D; 3] = std::array::from_fn(|i| (l[i] - 1.0) * (l[i] + 1.0));
+    principal_core(law, kernel, big, l)
+}
+
+/// Smallest principal stretch the unit kernel answers outside the axisymmetric case (and
+/// [`UNIT_MIN_AXI_STRETCH`] in it): its averages `<T n_i^2/|m|^2>` diverge logarithmically as a
+/// stretch vanishes, and the nested panels that resolve the layer grow without bound.
+pub const UNIT_MIN_STRETCH: f64 = 1e-4;
+/// Smallest transverse stretch of the axisymmetric unit kernel (the uniaxial solver's range).
+pub const UNIT_MIN_AXI_STRETCH: f64 = 1e-12;
+
+/// [`principal`] on `E_i = l_i^2 - 1` and the stretches `l_i` (validated).
+fn principal_core<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    big: [D; 3],
+    l: [D; 3],
+) -> Result<SphereAverages<D>, FiberError> {
+    let sq: [D; 3] = std::array::from_fn(|i| l[i] * l[i]);
     let r = [big[0].re(), big[1].re(), big[2].re()];
     // The axis: the odd one of an equal pair, else the one whose sign differs from the others.
     // With dual numbers equal values may carry different derivatives: the phi average then
@@ -523,22 +736,102 @@ pub fn principal<L: FiberLaw, D: Number>(
         1 => (0, 2),
         _ => (0, 1),
     };
+    let lmin = l.iter().map(|x| x.re()).fold(f64::INFINITY, f64::min);
+    let axisymmetric = plain && r[b] == r[c];
+    if matches!(kernel, Kernel::Unit) {
+        let floor = if axisymmetric {
+            UNIT_MIN_AXI_STRETCH
+        } else {
+            UNIT_MIN_STRETCH
+        };
+        if lmin < floor {
+            return Err(FiberError::OutOfRange {
+                name: "stretch",
+                range: "unit kernel: smallest principal stretch >= 1e-4 (1e-12 with the other two equal); its averages diverge as it vanishes",
+                value: lmin,
+            });
+        }
+    }
+    if sq.iter().filter(|x| x.re() == 0.0).count() > 1 && !axisymmetric {
+        return Err(FiberError::OutOfRange {
+            name: "stretch",
+            range: "at most one principal stretch whose square underflows (1e-154), unless the two are equal",
+            value: lmin,
+        });
+    }
+    // A law with a linear buckled branch, the virial kernel: that branch continued over the whole
+    // sphere in closed form (`buckled_sphere`), the difference on the taut pieces only, where
+    // `|m| >= 1`: exact at a vanishing stretch, whose `1/|m|` point singularity is the closed
+    // form's. Used where it pays (a small stretch, or the general path: half the inner
+    // evaluations) and the strains are not small (the closed form's `1/3 - <n_i^2/|m|>` cancels
+    // like the strain).
+    let split = match (kernel, law.buckled_linear_stiffness()) {
+        (Kernel::Virial, Some(eta)) if !law.adaptive_quadrature() => Some(eta),
+        _ => None,
+    };
+    let rmax = r.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let smin = lmin * lmin;
+    if axisymmetric {
+        let [w, ja, jt, fb] =
+            axisymmetric_split(law, kernel, [big[axis], big[b]], [l[axis], l[b]], true)?;
+        let mut out = SphereAverages {
+            energy: w,
+            i: [D::zero(); 3],
+            fb,
+        };
+        out.i[axis] = ja;
+        out.i[b] = jt * 0.5;
+        out.i[c] = jt * 0.5;
+        return Ok(out);
+    }
+    let split = split.filter(|_| smin < 0.25 || rmax >= 0.05);
+    let mut out = match (split, zero_axis(&r)) {
+        (Some(eta), Some(z)) => {
+            // Split with a zero principal strain: about the stretched one (module docs).
+            let (p, n) = if r[(z + 1) % 3] > 0.0 {
+                ((z + 1) % 3, (z + 2) % 3)
+            } else {
+                ((z + 2) % 3, (z + 1) % 3)
+            };
+            zero_strain_split(law, kernel, big, sq, p, z, n, eta)?
+        }
+        _ => principal_outer(law, kernel, big, sq, axis, b, c, split)?,
+    };
+    if let Some(eta) = split {
+        let [wb, i0, i1, i2] = buckled_sphere(eta, sq);
+        out.energy += wb;
+        out.i[0] += i0;
+        out.i[1] += i1;
+        out.i[2] += i2;
+    }
+    Ok(out)
+}
+
+/// The numerical part of [`principal_core`] off the axisymmetric case: the outer average over
+/// `phi` about `axis` of the inner integrals, those minus the continued buckled branch with
+/// `split` (`inner_with`).
+#[allow(clippy::too_many_arguments)]
+fn principal_outer<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    big: [D; 3],
+    sq: [D; 3],
+    axis: usize,
+    b: usize,
+    c: usize,
+    split: Option<f64>,
+) -> Result<SphereAverages<D>, FiberError> {
+    let r = [big[0].re(), big[1].re(), big[2].re()];
+    let inner = |law: &L, kernel: Kernel, ea: D, et: D, la2: D, lt2: D| {
+        inner_with(law, kernel, ea, et, la2, lt2, true, split)
+    };
     let mut out = SphereAverages {
         energy: D::zero(),
         i: [D::zero(); 3],
         fb: D::zero(),
     };
-    if plain && r[b] == r[c] {
-        let [w, ja, jt, fb] = inner(law, kernel, big[axis], big[b], sq[axis], sq[b])?;
-        out.energy = w;
-        out.i[axis] = ja;
-        out.i[b] = jt * 0.5;
-        out.i[c] = jt * 0.5;
-        out.fb = fb;
-        return Ok(out);
-    }
     if r[axis] == 0.0 && r[b] * r[c] < 0.0 {
-        return zero_strain_outer(law, kernel, big, sq, axis, b, c, out);
+        return zero_strain_outer(law, kernel, big, sq, axis, b, c, out, split);
     }
     // Outer trapezoidal average over phi in [0, pi/2], nodes phi_j = j (pi/2)/n.
     let node = |phi: f64| -> Result<[D; 5], FiberError> {
@@ -584,6 +877,7 @@ pub fn principal<L: FiberLaw, D: Number>(
             r[b],
             r[c],
             law.lock_strain().map(|es| es * (2.0 + es)),
+            split.is_none() || r[axis] < 0.0,
         )
     {
         let mut sum = [D::zero(); 5];
@@ -696,13 +990,14 @@ fn zero_strain_outer<L: FiberLaw, D: Number>(
     b: usize,
     c: usize,
     out: SphereAverages<D>,
+    split: Option<f64>,
 ) -> Result<SphereAverages<D>, FiberError> {
     let node = |phi: D| -> Result<[D; 5], FiberError> {
         let (s, co) = phi.sin_cos();
         let (c2, s2) = (co * co, s * s);
         let et = big[b] * c2 + big[c] * s2;
         let lt2 = sq[b] * c2 + sq[c] * s2;
-        let [w, ja, jt, fb] = inner(law, kernel, big[axis], et, sq[axis], lt2)?;
+        let [w, ja, jt, fb] = inner_with(law, kernel, big[axis], et, sq[axis], lt2, true, split)?;
         Ok([w, ja, jt * c2, jt * s2, fb])
     };
     let phi_at = |es: D| ((-big[c] + es) / (big[b] - big[c])).sqrt().acos();
@@ -730,6 +1025,13 @@ fn zero_strain_outer<L: FiberLaw, D: Number>(
     let mut orders = Vec::with_capacity(breaks.len());
     for w in breaks.windows(2) {
         let (lo, hi) = (w[0].re(), w[1].re());
+        // A buckled side of the split integrand is zero (and fb = 1): any rule is exact.
+        let mid = 0.5 * (lo + hi);
+        let (cm, sm) = (mid.cos(), mid.sin());
+        if split.is_some() && big[b].re() * cm * cm + big[c].re() * sm * sm <= 0.0 {
+            orders.push(8);
+            continue;
+        }
         let rho = sing
             .iter()
             .map(|&(x, y)| bernstein_rho(lo, hi, x, y))
@@ -765,6 +1067,103 @@ fn zero_strain_outer<L: FiberLaw, D: Number>(
     out.i[b] = sum[2] * k;
     out.i[c] = sum[3] * k;
     out.fb = sum[4] * k;
+    Ok(out)
+}
+
+/// The split averages (`inner_with` with `minus_buckled`) when the strain `b` is exactly zero,
+/// `axis` is stretched and `c` compressed (stretch thinning with a held direction). About the
+/// stretched axis `E_t(phi) = E_c sin^2 phi`: the crossover cone `c0 = sqrt(-E_t/(E_a - E_t))`
+/// is `sin phi` times an analytic function, so the inner integrals over the taut cap `[c0, 1]`
+/// are analytic in `phi` on the closed `[0, pi/2]` (the cone reaches the equator at `phi = 0`,
+/// which makes them `|phi|^3`-like across it, the end of the range: no trapezoidal rule, but
+/// Gauss–Legendre on `[0, pi/2]`). The cap keeps `|m| >= 1`, so a vanishing stretch `c` is no
+/// singularity; the remaining ones are `E_t = E_a` and `E_t = E*` at imaginary `phi`. The rule
+/// is sized by their Bernstein ellipse (`(rho^0.9)^(-2n) <= 1e-15`), on panels halved until
+/// each takes at most 32 nodes. The lock layer at the axis (`c = 1`) stays the inner panels'.
+#[allow(clippy::too_many_arguments)]
+fn zero_strain_split<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    big: [D; 3],
+    sq: [D; 3],
+    axis: usize,
+    b: usize,
+    c: usize,
+    eta: f64,
+) -> Result<SphereAverages<D>, FiberError> {
+    let ec = big[c].re();
+    let mut sing: Vec<(f64, f64)> = Vec::with_capacity(2);
+    let mut es_list = vec![big[axis].re()];
+    if let Some(es) = law.lock_strain() {
+        es_list.push(es * (2.0 + es));
+    }
+    for es in es_list {
+        let q = es / ec; // sin^2 phi at the singularity
+        if q < 0.0 {
+            sing.push((0.0, (-q).sqrt().asinh()));
+        } else if q > 1.0 {
+            sing.push((std::f64::consts::FRAC_PI_2, q.sqrt().acosh()));
+        } else {
+            // A real singularity inside: not this configuration.
+            return principal_outer(law, kernel, big, sq, axis, b, c, Some(eta));
+        }
+    }
+    let need = |lo: f64, hi: f64| {
+        let rho = sing
+            .iter()
+            .map(|&(x, y)| bernstein_rho(lo, hi, x, y))
+            .fold(f64::INFINITY, f64::min);
+        if rho.is_infinite() {
+            0.0
+        } else {
+            (-FIXED_TOL.ln()) / (2.0 * ELLIPSE_MARGIN * rho.ln())
+        }
+    };
+    let mut panels = vec![(0.0, std::f64::consts::FRAC_PI_2)];
+    let mut done: Vec<(f64, f64, usize)> = Vec::new();
+    while let Some((lo, hi)) = panels.pop() {
+        let n = need(lo, hi);
+        if n <= 32.0 || done.len() + panels.len() > 60 {
+            let m = GL_ORDERS
+                .iter()
+                .copied()
+                .find(|&m| m as f64 >= n)
+                .unwrap_or(64)
+                .max(12);
+            done.push((lo, hi, m));
+        } else {
+            let mid = 0.5 * (lo + hi);
+            panels.push((lo, mid));
+            panels.push((mid, hi));
+        }
+    }
+    let mut sum = [D::zero(); 5];
+    for (lo, hi, order) in done {
+        let (half, mid) = (0.5 * (hi - lo), 0.5 * (hi + lo));
+        for &(x, wt) in gauss_legendre(order) {
+            let phi = mid + half * x;
+            let (s, co) = phi.sin_cos();
+            let (c2, s2) = (co * co, s * s);
+            // E_t = E_b cos^2 + E_c sin^2 with E_b = 0 (kept for its dual part).
+            let et = big[b] * c2 + big[c] * s2;
+            let lt2 = sq[b] * c2 + sq[c] * s2;
+            let [w, ja, jt, fb] =
+                inner_with(law, kernel, big[axis], et, sq[axis], lt2, true, Some(eta))?;
+            let v = [w, ja, jt * c2, jt * s2, fb];
+            for k in 0..5 {
+                sum[k] += v[k] * (half * wt);
+            }
+        }
+    }
+    let k = std::f64::consts::FRAC_2_PI;
+    let mut out = SphereAverages {
+        energy: sum[0] * k,
+        i: [D::zero(); 3],
+        fb: sum[4] * k,
+    };
+    out.i[axis] = sum[1] * k;
+    out.i[b] = sum[2] * k;
+    out.i[c] = sum[3] * k;
     Ok(out)
 }
 
