@@ -127,6 +127,8 @@ pub struct System {
     /// For each fiber, the value slots of the 10 upper-triangle entries of its 4 x 4 block
     /// (`u32::MAX` where a dof is prescribed).
     slots: Vec<[u32; 10]>,
+    /// For each fiber, whether its 4 degrees of freedom are all free (no slot is `u32::MAX`).
+    interior: Vec<bool>,
     diag: Vec<usize>,
     /// `1/L0` of every fiber.
     inv_rest: Vec<f64>,
@@ -145,6 +147,29 @@ const FORCE_NOISE: f64 = 16.0 * f64::EPSILON;
 fn max_coordinate(x: &[[f64; 2]]) -> f64 {
     x.iter()
         .fold(0.0_f64, |m, p| m.max(p[0].abs()).max(p[1].abs()))
+}
+
+/// Fibers per block of [`System::evaluate`]'s three passes.
+const BLOCK: usize = 128;
+
+/// The per-fiber values of one block of [`System::evaluate`]: the fiber vector, length and
+/// strain (first pass), and `(T, T', U)` (second pass).
+struct Block {
+    d: [[f64; 2]; BLOCK],
+    l: [f64; BLOCK],
+    e: [f64; BLOCK],
+    response: [(f64, f64, f64); BLOCK],
+}
+
+impl Default for Block {
+    fn default() -> Self {
+        Self {
+            d: [[0.0; 2]; BLOCK],
+            l: [0.0; BLOCK],
+            e: [0.0; BLOCK],
+            response: [(0.0, 0.0, 0.0); BLOCK],
+        }
+    }
 }
 
 /// The (row, column) pairs of the upper triangle of a 4 x 4 block, in slot order.
@@ -238,7 +263,7 @@ impl System {
             let rows = &row_idx[col_ptr[c]..col_ptr[c + 1]];
             (col_ptr[c] + rows.binary_search(&r).unwrap_or(0)) as u32
         };
-        let slots = net
+        let slots: Vec<[u32; 10]> = net
             .fibers()
             .iter()
             .map(|fib| {
@@ -251,6 +276,10 @@ impl System {
                 }
                 s
             })
+            .collect();
+        let interior = slots
+            .iter()
+            .map(|s| s.iter().all(|&v| v != u32::MAX))
             .collect();
         let diag = (0..n_free).map(|c| col_ptr[c + 1] - 1).collect();
         let symbolic = SymbolicSparseColMat::new_checked(n_free, n_free, col_ptr, None, row_idx);
@@ -284,6 +313,7 @@ impl System {
             symbolic,
             llt_symbolic,
             slots,
+            interior,
             diag,
             inv_rest: net.rest_lengths().iter().map(|l| l.recip()).collect(),
             max_degree: {
@@ -374,49 +404,83 @@ impl System {
         } else {
             Vec::new()
         };
-        for (f, (&[i, j], &l0)) in net.fibers().iter().zip(net.rest_lengths()).enumerate() {
-            let d = [x[j][0] - x[i][0], x[j][1] - x[i][1]];
-            let l = length(d);
-            if l.is_nan() || l <= 0.0 {
-                return Err(FiberError::NotANumber {
-                    at: "a fiber of zero current length",
-                });
+        let fibers = net.fibers();
+        let rest = net.rest_lengths();
+        // Three passes over each block of fibers (geometry, law, assembly): the law's long
+        // dependency chain (divisions, a series) of one fiber then overlaps with those of the
+        // next ones, which a single loop body of some 250 instructions does not allow. Every
+        // value, and the order of every sum, is that of one loop over the fibers.
+        let mut blk = Block::default();
+        for start in (0..fibers.len()).step_by(BLOCK) {
+            let end = (start + BLOCK).min(fibers.len());
+            let m = end - start;
+            let fib = &fibers[start..end];
+            let l0s = &rest[start..end];
+            for k in 0..m {
+                let [i, j] = fib[k];
+                let d = [x[j][0] - x[i][0], x[j][1] - x[i][1]];
+                let l = length(d);
+                if l.is_nan() || l <= 0.0 {
+                    return Err(FiberError::NotANumber {
+                        at: "a fiber of zero current length",
+                    });
+                }
+                let e = l / l0s[k] - 1.0;
+                if let Some(es) = lock
+                    && e >= es
+                {
+                    return Err(FiberError::BeyondLock {
+                        stretch: 1.0 + e,
+                        lock: 1.0 + es,
+                    });
+                }
+                blk.d[k] = d;
+                blk.l[k] = l;
+                blk.e[k] = e;
             }
-            let e = l / l0 - 1.0;
-            if let Some(es) = lock
-                && e >= es
-            {
-                return Err(FiberError::BeyondLock {
-                    stretch: 1.0 + e,
-                    lock: 1.0 + es,
-                });
+            for k in 0..m {
+                blk.response[k] = fiber_response(law, blk.e[k]);
             }
-            let (t, dt, u) = fiber_response(law, e);
-            energy += l0 * u;
-            let t_abs = t.abs();
-            max_tension = max_tension.max(t_abs);
-            noise += l0 * t_abs * (1.0 + e.abs());
-            let inv_l = l.recip();
-            let n = [d[0] * inv_l, d[1] * inv_l];
-            // `T'/L0`, the axial stiffness.
-            let a = dt * self.inv_rest[f];
-            max_stiffness = max_stiffness.max(a.abs());
-            for c in 0..2 {
-                gradient[2 * i + c] -= t * n[c];
-                gradient[2 * j + c] += t * n[c];
-            }
-            if hessian {
-                let b = t * inv_l;
-                let (xx, xy, yy) = (n[0] * n[0], n[0] * n[1], n[1] * n[1]);
-                let k = [
-                    [a * xx + b * (1.0 - xx), (a - b) * xy],
-                    [(a - b) * xy, a * yy + b * (1.0 - yy)],
-                ];
-                let s = &self.slots[f];
-                for (q, &(p, r)) in PAIRS.iter().enumerate() {
-                    if s[q] != u32::MAX {
-                        let sign = if (p < 2) == (r < 2) { 1.0 } else { -1.0 };
-                        h[s[q] as usize] += sign * k[p % 2][r % 2];
+            let inv_rest = &self.inv_rest[start..end];
+            let slots = &self.slots[start..end];
+            let interior = &self.interior[start..end];
+            for k in 0..m {
+                let [i, j] = fib[k];
+                let (l0, l, e, d) = (l0s[k], blk.l[k], blk.e[k], blk.d[k]);
+                let (t, dt, u) = blk.response[k];
+                energy += l0 * u;
+                let t_abs = t.abs();
+                max_tension = max_tension.max(t_abs);
+                noise += l0 * t_abs * (1.0 + e.abs());
+                let inv_l = l.recip();
+                let n = [d[0] * inv_l, d[1] * inv_l];
+                // `T'/L0`, the axial stiffness.
+                let a = dt * inv_rest[k];
+                max_stiffness = max_stiffness.max(a.abs());
+                let g = [t * n[0], t * n[1]];
+                gradient[2 * i] -= g[0];
+                gradient[2 * j] += g[0];
+                gradient[2 * i + 1] -= g[1];
+                gradient[2 * j + 1] += g[1];
+                if hessian {
+                    let b = t * inv_l;
+                    let (xx, xy, yy) = (n[0] * n[0], n[0] * n[1], n[1] * n[1]);
+                    let kxx = a * xx + b * (1.0 - xx);
+                    let kxy = (a - b) * xy;
+                    let kyy = a * yy + b * (1.0 - yy);
+                    // The 10 upper-triangle entries of `[K, -K; -K, K]` in `PAIRS` order.
+                    let v = [kxx, kxy, -kxx, -kxy, kyy, -kxy, -kyy, kxx, kxy, kyy];
+                    let s = &slots[k];
+                    if interior[k] {
+                        for q in 0..10 {
+                            h[s[q] as usize] += v[q];
+                        }
+                    } else {
+                        for q in 0..10 {
+                            if s[q] != u32::MAX {
+                                h[s[q] as usize] += v[q];
+                            }
+                        }
                     }
                 }
             }
