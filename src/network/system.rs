@@ -438,16 +438,17 @@ impl System {
                 blk.l[k] = l;
                 blk.e[k] = e;
             }
-            for k in 0..m {
-                blk.response[k] = fiber_response(law, blk.e[k]);
+            for (r, &e) in blk.response[..m].iter_mut().zip(&blk.e[..m]) {
+                *r = fiber_response(law, e);
             }
             let inv_rest = &self.inv_rest[start..end];
             let slots = &self.slots[start..end];
             let interior = &self.interior[start..end];
+            let (ls, es, ds, rs) = (&blk.l[..m], &blk.e[..m], &blk.d[..m], &blk.response[..m]);
             for k in 0..m {
                 let [i, j] = fib[k];
-                let (l0, l, e, d) = (l0s[k], blk.l[k], blk.e[k], blk.d[k]);
-                let (t, dt, u) = blk.response[k];
+                let (l0, l, e, d) = (l0s[k], ls[k], es[k], ds[k]);
+                let (t, dt, u) = rs[k];
                 energy += l0 * u;
                 let t_abs = t.abs();
                 max_tension = max_tension.max(t_abs);
