@@ -240,8 +240,14 @@ impl<L: FiberLaw + Clone> Model<L> {
         held_dim(dim)?;
         // By default the sweep ends at the collapse stretch, which comes before any lock (the
         // virial kernel; `held_collapse`); an explicit `max_strain` beyond it is refused.
+        // A collapse so close to the lock that its root is not resolved (NoConvergence) leaves
+        // the sweep to the lock, each point answered or refused on its own.
         let collapse = match opts.max_strain {
-            None => held_collapse(&self.law, self.kernel)?,
+            None => match held_collapse(&self.law, self.kernel) {
+                Ok(c) => c,
+                Err(FiberError::NoConvergence { .. }) => None,
+                Err(e) => return Err(e),
+            },
             Some(_) => None,
         };
         let scale = match collapse {

@@ -149,7 +149,7 @@ fn carlson_s3_joins_the_axisymmetric_closed_form() {
 #[test]
 fn sweep_and_refusals() {
     let law = PaperLaw::new(0.05, 0.3).unwrap();
-    // To X = 0.8 (0.8 eps*): closer to the lock the held sweep is slow (see NUMERICS.md §11).
+    // To X = 0.8 (0.8 eps*), below the collapse at X = 0.9097 (NUMERICS.md §11).
     let pts = sweep_held_sphere(&law, Kernel::Virial, 6, 0.24).unwrap();
     assert_eq!(pts.len(), 6);
     for w in pts.windows(2) {

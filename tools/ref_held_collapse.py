@@ -6,7 +6,9 @@ repository root:
 
     nice -n 10 python3 tools/ref_held_collapse.py
 
-It writes tests/data/held_collapse.json.
+It writes tests/data/held_collapse.json (``--resume`` keeps the cases already there).  The
+paper's law at eta = 0.5, eps* = 0.3 is not a case: its collapse, if any, lies within 1e-4 of
+the lock (the limit diverges there only logarithmically), where neither quadrature resolves it.
 
 As lx -> 0 the virial average I_x has a finite limit (its integrand T n_x^2/|m| has an
 integrable 1/|m| point singularity on the sphere at the x axis).  About the x axis,
@@ -43,7 +45,6 @@ OUT = "tests/data/held_collapse.json"
 CASES = [
     ("paper_0.05_0.3", rs.paper, (0.05, 0.3), {"law": "paper", "eta": 0.05, "eps_star": 0.3}),
     ("paper_0.01_0.3", rs.paper, (0.01, 0.3), {"law": "paper", "eta": 0.01, "eps_star": 0.3}),
-    ("paper_0.5_0.3", rs.paper, (0.5, 0.3), {"law": "paper", "eta": 0.5, "eps_star": 0.3}),
     ("paper_0.2_inf", rs.paper, (0.2, None), {"law": "paper", "eta": 0.2, "eps_star": None}),
     ("linear", rs.paper, (1.0, None), {"law": "linear"}),
     ("saenopy_mild", rs.saenopy, (2.0, 0.05, 0.1, 0.2),
@@ -98,8 +99,15 @@ def collapse(law, lock, start=None):
 
 
 def main():
+    # --resume keeps the cases already in the file (each costs minutes at 30 and 40 digits).
     out = []
+    if "--resume" in sys.argv and os.path.exists(OUT):
+        with open(OUT) as fh:
+            out = json.load(fh)["cases"]
+    done = {c["case"] for c in out}
     for i, (name, make, args, law_json) in enumerate(CASES):
+        if name in done:
+            continue
         law = make(*args)
         lock = law["lock"]
         mp.mp.dps = 30

@@ -285,6 +285,27 @@ def test_stretch_thinning_sweep_equals_the_cli():
             assert same(value, getattr(got, key)[i]), (key, i)
 
 
+def test_held_collapse_and_the_default_held_sweep():
+    # tests/data/held_collapse.json (tools/ref_held_collapse.py, mpmath): lz_c = 1.2729105428376287
+    model = fibernet.Model(fibernet.PaperLaw(0.05, 0.3))
+    c = model.held_collapse()
+    assert abs(c["stretch"] / 1.272910542837628669069532 - 1) < 1e-14
+    assert abs(c["reduced"] - 0.9097018094587622638975023) < 1e-13
+    assert fibernet.Model(fibernet.PaperLaw(0.05, 0.3), kernel="unit").held_collapse() is None
+    # Beyond it: the command line's one-line refusal, kind HeldCollapse.
+    with pytest.raises(fibernet.FiberError, match="collapse stretch") as e:
+        model.uniaxial(reduced=0.95, dim=3, lateral="held")
+    assert e.value.kind == "HeldCollapse"
+    # The default held sweep ends below lz_c and equals the command line's.
+    flags = ["--eta", "0.05", "--eps-star", "0.3", "--dim", "3", "--lateral", "held"]
+    ref = cli_json("uniaxial", *flags, "--sweep", "5")
+    got = model.sweep(5, dim=3, lateral="held")
+    assert got.stretch[-1] < c["stretch"]
+    for i, p in enumerate(ref["points"]):
+        for key, value in p.items():
+            assert same(value, getattr(got, key)[i]), (key, i)
+
+
 @pytest.mark.parametrize("flags,law", [
     (["--eta", "0.05", "--eps-star", "0.3"], lambda: fibernet.PaperLaw(0.05, 0.3)),
     (["--law", "linear"], lambda: fibernet.LinearLaw()),

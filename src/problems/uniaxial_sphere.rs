@@ -19,7 +19,7 @@
 use crate::Number;
 use crate::error::FiberError;
 use crate::kernel::Kernel;
-use crate::kernel::sphere::{axisymmetric_stress, principal};
+use crate::kernel::sphere::{SphereAverages, axisymmetric_stress, principal, principal_stretches};
 use crate::law::FiberLaw;
 use crate::numeric::adaptive;
 use crate::numeric::quadrature::carlson_rd;
@@ -30,6 +30,9 @@ use num_dual::{Dual64, DualNum};
 /// Smallest `ln lx` searched (`lx = 1e-12`): below it the layer at the transverse plane is
 /// thinner than the sphere kernel's panels resolve in `c`.
 const LN_LX_MIN: f64 = -27.631021115928547;
+/// Smallest `ln lx` of stretch thinning (`lx = 1e-300`): its kernel takes the stretch itself
+/// ([`principal_stretches`]), and below the collapse stretch the root exists.
+const LN_LX_MIN_HELD: f64 = -690.7755278982137;
 
 struct Lateral<'a, L> {
     law: &'a L,
@@ -218,14 +221,25 @@ struct HeldResidual<'a, L> {
     e1: f64,
 }
 
+/// The sphere averages of `F = diag(1 + e1, 1, exp(x))`: by the strains while `lx = exp(x)` is
+/// near one (they keep its digits there), by the stretches below `lx = 0.5` (a stretch under
+/// `1.1e-16` has no strain form: `lx - 1` rounds to `-1`).
+fn held_averages<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    e1: D,
+    x: D,
+) -> Result<SphereAverages<D>, FiberError> {
+    if x.re() > -std::f64::consts::LN_2 {
+        principal(law, kernel, [e1, D::zero(), x.exp_m1()])
+    } else {
+        principal_stretches(law, kernel, [e1 + 1.0, D::one(), x.exp()])
+    }
+}
+
 impl<L: FiberLaw> GenericResidual for HeldResidual<'_, L> {
     fn residual<D: Number>(&self, x: D) -> Result<D, FiberError> {
-        Ok(principal(
-            self.law,
-            self.kernel,
-            [D::from(self.e1), D::zero(), x.exp_m1()],
-        )?
-        .i[2])
+        Ok(held_averages(self.law, self.kernel, D::from(self.e1), x)?.i[2])
     }
 }
 
@@ -253,6 +267,52 @@ pub fn order_s3_general(l: [f64; 3]) -> f64 {
 /// the inner integral split at the crossover `sin t = 1/L` and at the law's taut kink, every
 /// piece smooth; both by the adaptive panels of `numeric::adaptive`.
 fn ix_collapsed<L: FiberLaw, D: Number>(law: &L, e1: D) -> Result<D, FiberError> {
+    ix_collapsed_to(law, e1, 1e-10)
+}
+
+/// The sign of [`ix_collapsed`] (whether `e1` is at or beyond the collapse), with the outer
+/// panel test loosened where the tight one cannot converge: close to the lock the inner
+/// integrals' rounding, amplified by the lock's peak, makes the outer integrand jump by more
+/// than a `1e-10` test tolerates on a tiny panel (and the law's own rounding near its pole
+/// does the same to the inner integrand); there the average is large and positive and looser
+/// tests decide its sign as surely.
+fn collapsed_sign<L: FiberLaw>(law: &L, e1: f64) -> Result<f64, FiberError> {
+    let mut last = None;
+    for rtol in [1e-10, 1e-7, 1e-4] {
+        match ix_collapsed_to(law, e1, rtol) {
+            Ok(v) => return Ok(v),
+            Err(e @ FiberError::NoConvergence { .. }) => last = Some(e),
+            Err(e) => return Err(e),
+        }
+    }
+    Err(last.expect("three attempts"))
+}
+
+/// Whether the axial strain `e1` is at or beyond the collapse (`I_x(lz, 0+) >= 0`). The average
+/// grows with `lz` ([`held_collapse`]), so past `X = 0.999` of a lock it is decided at
+/// `X = 0.999` when that is already beyond the collapse: closer to the lock the peak of the
+/// tension is narrower than any quadrature of the doubles resolves (its gap `eps* - e` carries
+/// the rounding of `e`).
+fn beyond_collapse<L: FiberLaw>(law: &L, e1: f64) -> Result<bool, FiberError> {
+    if let Some(es) = law.lock_strain() {
+        let probe = es * (1.0 - 1e-3);
+        if e1 > probe && collapsed_sign(law, probe)? >= 0.0 {
+            return Ok(true);
+        }
+    }
+    Ok(collapsed_sign(law, e1)? >= 0.0)
+}
+
+/// [`ix_collapsed`] with the outer panel test at `outer_rtol`.
+fn ix_collapsed_to<L: FiberLaw, D: Number>(
+    law: &L,
+    e1: D,
+    outer_rtol: f64,
+) -> Result<D, FiberError> {
+    // The panel tests (`numeric::adaptive`): the accepted panels are far more accurate than the
+    // difference tested; the outer test is the looser one, so that the inner integrals' own
+    // rounding never keeps the outer panels refining.
+    let inner_rtol = 1e-2 * outer_rtol;
     use std::f64::consts::FRAC_PI_2;
     let big = e1 * (e1 + 2.0); // lz^2 - 1
     let kink = law.taut_kink();
@@ -275,7 +335,7 @@ fn ix_collapsed<L: FiberLaw, D: Number>(law: &L, e1: D) -> Result<D, FiberError>
         }
         breaks.push(D::from(FRAC_PI_2));
         let tc_re = tc.re();
-        let v = adaptive::integrate(&breaks, 1e-12, &mut |t: D| {
+        let v = adaptive::integrate(&breaks, inner_rtol, &mut |t: D| {
             let e = l * t.sin() - 1.0;
             let c = t.cos();
             let tension = if t.re() < tc_re {
@@ -302,7 +362,7 @@ fn ix_collapsed<L: FiberLaw, D: Number>(law: &L, e1: D) -> Result<D, FiberError>
         }
     }
     breaks.push(D::from(FRAC_PI_2));
-    let r = adaptive::integrate(&breaks, 1e-13, &mut outer);
+    let r = adaptive::integrate(&breaks, outer_rtol, &mut outer);
     if let Some(err) = failure {
         return Err(err);
     }
@@ -340,8 +400,12 @@ pub struct HeldCollapse {
 /// for `lz < lz_c` a unique `lx > 0` balances the normal stress, and `lx -> 0` linearly as
 /// `lz -> lz_c`; beyond it none does (the held fibers in the `y z` plane cannot shorten).
 /// For linear fibers `I_x(lz, 0) = 1/3 - pi/(4 AGM(1, lz))`, so `AGM(1, lz_c) = 3 pi/4`,
-/// `lz_c = 4.3137...`. With the unit kernel the limit is `-inf` (the buckled fibers near the
-/// `x` axis give `int ds/s`): there is no collapse, and this returns `None`.
+/// `lz_c = 4.3088...`. With the unit kernel the limit is `-inf` (the buckled fibers near the
+/// `x` axis give `int ds/s`): there is no collapse, and this returns `None`. It also returns
+/// `None` when the limit is still negative at `X = 1 - 1e-6` of a lock (the divergence at the
+/// lock is only logarithmic, so for a stiff buckled branch, `eta` near 1, the collapse lies
+/// closer to the lock than a double resolves, or not at all in practice); held stretch then
+/// has an equilibrium up to the lock.
 ///
 /// ```
 /// use fibernet::{PaperLaw, Kernel, problems::uniaxial_sphere::held_collapse};
@@ -372,13 +436,21 @@ pub fn held_collapse<L: FiberLaw>(
     }
     let mut hi = None;
     if let Some(es) = law.lock_strain() {
-        for k in [1e-2, 1e-4, 1e-6, 1e-8, 1e-10] {
+        for k in [1e-2, 1e-3, 1e-4, 1e-6] {
             let e = es * (1.0 - k);
-            let v = f(e)?;
-            if v > 0.0 {
-                hi = Some((e, v));
-                break;
+            match collapsed_sign(law, e) {
+                Ok(v) if v > 0.0 => {
+                    hi = Some((e, v));
+                    break;
+                }
+                Ok(_) => {}
+                // Closer to the lock than the quadrature resolves: no collapse found.
+                Err(FiberError::NoConvergence { .. }) => break,
+                Err(e) => return Err(e),
             }
+        }
+        if hi.is_none() {
+            return Ok(None);
         }
     } else {
         let mut e = 1.0;
@@ -453,23 +525,23 @@ pub fn solve_held_sphere<L: FiberLaw>(
     let res = HeldResidual { law, kernel, e1 };
     let f = |x: f64| res.residual(x);
     // An equilibrium exists only below the collapse stretch (virial kernel; `held_collapse`).
-    if kernel == Kernel::Virial && ix_collapsed(law, e1)? >= 0.0 {
+    if kernel == Kernel::Virial && beyond_collapse(law, e1)? {
         return Err(collapse_error(law, kernel, e1));
     }
     let hi = (0.0, f(0.0)?);
     let mut lo_x = -(0.5 * e1.ln_1p()).clamp(1e-300, 0.5);
     let mut lo = (lo_x, f(lo_x)?);
     while lo.1 > 0.0 {
-        if lo_x <= LN_LX_MIN {
+        if lo_x <= LN_LX_MIN_HELD {
             return Err(FiberError::NoConvergence {
                 solver: "3D stretch thinning lateral stretch",
                 reason: format!(
-                    "the lateral stretch is below 1e-12 at lz = {} (within rounding of the collapse stretch)",
+                    "the lateral stretch is below 1e-300 at lz = {} (within rounding of the collapse stretch)",
                     1.0 + e1
                 ),
             });
         }
-        lo_x = (lo_x * 2.0).max(LN_LX_MIN);
+        lo_x = (lo_x * 2.0).max(LN_LX_MIN_HELD);
         lo = (lo_x, f(lo_x)?);
     }
     let tol = Tolerance {
@@ -489,7 +561,7 @@ pub fn solve_held_sphere<L: FiberLaw>(
     let et = x.exp_m1();
     // (I_x, Sigma_zz = (lz/lx) I_z, sigma_yy = I_y/(lz lx)) by dual numbers in e1 and in x.
     let sigma = |e: Dual64, xx: Dual64| -> Result<[Dual64; 3], FiberError> {
-        let r = principal(law, kernel, [e, Dual64::from(0.0), xx.exp_m1()])?;
+        let r = held_averages(law, kernel, e, xx)?;
         let inv_lx = (-xx).exp();
         Ok([
             r.i[2],
@@ -502,7 +574,7 @@ pub fn solve_held_sphere<L: FiberLaw>(
     let dx_de = -ix_e.eps / ix_x.eps;
     let s_zz = sz_e.re;
     let tangent = sz_e.eps + sz_x.eps * dx_de;
-    let fb = principal(law, kernel, [e1, 0.0, et])?.fb;
+    let fb = held_averages(law, kernel, e1, x)?.fb;
     let ln_k = e1.ln_1p() - x;
     let ln_rho = -e1.ln_1p() - x;
     let ln = |v: f64| if v > 0.0 { v.ln() } else { f64::NAN };
