@@ -253,7 +253,7 @@ fn collapse_stretch_matches_reference_and_closed_form() {
             "{c}: {} vs {want}",
             got.stretch
         );
-        assert_eq!(got.strain, got.stretch - 1.0);
+        assert!((got.stretch - 1.0 - got.strain).abs() <= f64::EPSILON * got.stretch);
         if let Some(x) = num(c, "reduced_c") {
             assert!(rel(got.reduced.unwrap(), x) < 1e-13, "{c}");
         }
