@@ -296,8 +296,16 @@ fn collapsed_sign<L: FiberLaw>(law: &L, e1: f64) -> Result<f64, FiberError> {
 fn beyond_collapse<L: FiberLaw>(law: &L, e1: f64) -> Result<bool, FiberError> {
     if let Some(es) = law.lock_strain() {
         let probe = es * (1.0 - 1e-3);
-        if e1 > probe && collapsed_sign(law, probe)? >= 0.0 {
-            return Ok(true);
+        if e1 > probe {
+            if collapsed_sign(law, probe)? >= 0.0 {
+                return Ok(true);
+            }
+            // Undecided this close to the lock: the solve itself finds the root or says why not.
+            return match collapsed_sign(law, e1) {
+                Ok(v) => Ok(v >= 0.0),
+                Err(FiberError::NoConvergence { .. }) => Ok(false),
+                Err(e) => Err(e),
+            };
         }
     }
     Ok(collapsed_sign(law, e1)? >= 0.0)
@@ -536,7 +544,7 @@ pub fn solve_held_sphere<L: FiberLaw>(
             return Err(FiberError::NoConvergence {
                 solver: "3D stretch thinning lateral stretch",
                 reason: format!(
-                    "the lateral stretch is below 1e-300 at lz = {} (within rounding of the collapse stretch)",
+                    "no lateral stretch in [1e-300, 1] balances the normal stress at lz = {}: at or beyond the collapse stretch of stretch thinning (here within rounding of it, or too close to the lock to resolve it)",
                     1.0 + e1
                 ),
             });

@@ -22,9 +22,9 @@ const KERNEL: Kernel = Kernel::Virial;
 const X_LABEL: &str = "(λ_{z} − 1)/ε*";
 /// The buckling ratios of the stretch-thinning panel.
 const HELD_ETAS: [f64; 3] = [0.05, 0.2, 0.5];
-/// The largest reduced stretch of the held paths: closer to the lock the held solver does not
-/// converge at `eta = 0.05` (`no lateral stretch above 1e-12 balances the normal stress` at
-/// `lz = 1.2747`, after minutes).
+/// The largest reduced stretch of the held paths: just below the collapse of stretch thinning
+/// at `eta = 0.05`, `X_c = 0.9097` (beyond it no equilibrium exists; MODEL.md §12). The paths of
+/// the stiffer laws collapse later (`eta = 0.2` at `X_c = 0.9961`) and are cut at the same `X`.
 const HELD_MAX: f64 = 0.9;
 
 /// saenopy's collagen parameters, `SemiAffineFiberMaterial(1645, 0.0008, 0.0075, 0.033)`: the
