@@ -434,10 +434,7 @@ fn tiny_stretches_match_reference() {
                 });
             }
         };
-        let t = std::time::Instant::now();
         let r = principal_stretches(&law, Kernel::Virial, l).unwrap();
-        let dt = t.elapsed().as_secs_f64();
-        eprintln!("{l:?}: {dt:.2e} s");
         check(r, "stretches");
         // The strain entry where l - 1 carries the stretch exactly (at lx = 1e-8 it moves lx by
         // 1e-8 of itself, and the log-divergent I_x with it).
@@ -452,19 +449,15 @@ fn tiny_stretches_match_reference() {
 }
 
 #[test]
-fn tiny_stretch_is_fast_and_converges_to_its_limit() {
+fn tiny_stretch_answers_and_converges_to_its_limit() {
     // One stretch in [1e-300, 0.05], the others moderate, up to the lock (X = 0.999): an answer
-    // well under a second even on a loaded machine (about 1e-4 s, 1e-3 s at X = 0.999), finite,
-    // and I_x(lx) approaching I_x(0) linearly (|I(lx) - I(1e-300)| <= C lx, virial kernel).
+    // (about 1e-4 s, 1e-3 s at X = 0.999: benches/sphere.rs measures the speed), finite, and I_x(lx) approaching I_x(0) linearly (|I(lx) - I(1e-300)| <= C lx, virial kernel).
     let law = PaperLaw::new(0.05, 0.3).unwrap();
     for lz in [1.0001, 1.1, 1.272, 1.0 + 0.3 * 0.999] {
         for ly in [1.0, 0.9, 1.1, f64::NAN] {
             let at = |lx: f64| {
                 let ly = if ly.is_nan() { lx } else { ly };
-                let t = std::time::Instant::now();
                 let r = principal_stretches(&law, Kernel::Virial, [lz, ly, lx]).unwrap();
-                let dt = t.elapsed().as_secs_f64();
-                assert!(dt < 0.5, "{dt} s at {lz} {ly} {lx}");
                 assert!(r.energy.is_finite() && r.i.iter().all(|x| x.is_finite()));
                 r
             };
@@ -535,14 +528,13 @@ fn tiny_stretch_dual_derivatives_match_central_differences() {
 
 #[test]
 fn unit_kernel_refuses_a_vanishing_stretch() {
-    // Its averages diverge logarithmically as a stretch vanishes: a typed error, at once.
+    // Its averages diverge logarithmically as a stretch vanishes: a typed error.
     let law = PaperLaw::new(0.05, 0.3).unwrap();
     for l in [
         [1.272, 1.0, 1e-6],
         [1.272, 1.0, 1e-300],
         [1.272, 1e-13, 1e-13],
     ] {
-        let t = std::time::Instant::now();
         let r = principal_stretches(&law, Kernel::Unit, l);
         assert!(
             matches!(
@@ -554,7 +546,6 @@ fn unit_kernel_refuses_a_vanishing_stretch() {
             ),
             "{r:?}"
         );
-        assert!(t.elapsed().as_secs_f64() < 0.1);
     }
     // Above the floor it answers.
     assert!(principal_stretches(&law, Kernel::Unit, [1.272, 1.0, 1e-3]).is_ok());
