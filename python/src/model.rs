@@ -394,16 +394,10 @@ impl PyModel {
         let dim = parse_dim(dim)?;
         let held = parse_lateral(lateral)?;
         let m = self.inner;
-        if held && max_strain.is_none() && m.kernel() == Kernel::Virial {
-            // The library ends the sweep at the collapse stretch, as the command line does.
-            let opts = SweepOptions {
-                points: n,
-                max_strain: None,
-            };
-            let pts = detached(py, || m.sweep_held(dim, &opts))?;
-            return Ok(Py::new(py, HeldPoint::of_many(py, &[pts.len()], &pts)?)?.into_any());
-        }
-        if max_strain.is_none() && self.inner.law().eps_star().is_infinite() {
+        // Held with the virial kernel and no max_strain: the library ends the sweep at the
+        // collapse stretch, as the command line does.
+        let to_collapse = held && max_strain.is_none() && m.kernel() == Kernel::Virial;
+        if !to_collapse && max_strain.is_none() && m.law().eps_star().is_infinite() {
             // The command line's own check (its message), before the library's.
             return Err(argument(
                 "--sweep needs a finite --eps-star or a --max-strain (a number > 0)",
@@ -411,7 +405,11 @@ impl PyModel {
         }
         let opts = SweepOptions {
             points: n,
-            max_strain: max_strain.or(Some(m.law().eps_star())),
+            max_strain: if to_collapse {
+                None
+            } else {
+                max_strain.or(Some(m.law().eps_star()))
+            },
         };
         if held {
             let pts = detached(py, || m.sweep_held(dim, &opts))?;

@@ -641,11 +641,13 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
     let es = model.law().eps_star();
     if let Some(n) = args.sweep {
         // Out-of-range values are refused by the library (mapped to the flag's name).
+        // Held with the virial kernel and no --max-strain: the library ends the sweep at the
+        // collapse stretch.
         let held_ends = args.lateral == LateralArg::Held && model.kernel() == Kernel::Virial;
-        let scale = match (args.max_strain, es.is_finite()) {
-            (Some(m), _) => m,
-            (None, true) => es,
-            (None, false) if held_ends => f64::NAN, // the library ends it at the collapse
+        let max_strain = match (args.max_strain, es.is_finite()) {
+            (Some(m), _) => Some(m),
+            (None, _) if held_ends => None,
+            (None, true) => Some(es),
             (None, false) => {
                 return Err(UserError(
                     "--sweep needs a finite --eps-star or a --max-strain (a number > 0)".into(),
@@ -657,14 +659,9 @@ fn uniaxial(args: UniaxialArgs, out: &mut String) -> Result<(), UserError> {
         let mut last = 0;
         let opts = SweepOptions {
             points: n as usize,
-            max_strain: Some(scale),
+            max_strain,
         };
         if args.lateral == LateralArg::Held {
-            // Without --max-strain the library ends the sweep at the collapse stretch.
-            let opts = SweepOptions {
-                max_strain: args.max_strain,
-                ..opts
-            };
             let pts = model.sweep_held(dim_of(args.dim), &opts)?;
             if format == Format::Table {
                 out.push_str(&output::uniaxial_table_title(model.law(), model.kernel()));

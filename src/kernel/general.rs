@@ -280,7 +280,6 @@ pub fn piola_tangent<L: FiberLaw>(
     kernel: Kernel,
     f: &[Vec<f64>],
 ) -> Result<Vec<Vec<Vec<Vec<f64>>>>, FiberError> {
-    use num_dual::Dual64;
     let Frame {
         fm,
         j: _,
@@ -292,12 +291,7 @@ pub fn piola_tangent<L: FiberLaw>(
     let mut d = vec![vec![0.0; n]; n];
     let mut ii = vec![0.0; n];
     for b in 0..n {
-        let e: Vec<Dual64> = (0..n)
-            .map(|k| {
-                let x = Dual64::from(strains[k]);
-                if k == b { x.derivative() } else { x }
-            })
-            .collect();
+        let e = seeded(&strains, b);
         let (_, i, _) = principal_averages(law, kernel, &e)?;
         for a in 0..n {
             d[a][b] = i[a].eps / (1.0 + strains[b]);
@@ -343,6 +337,18 @@ pub fn piola_tangent<L: FiberLaw>(
         });
     }
     Ok(a)
+}
+
+/// The principal strains as dual numbers, the derivative direction on strain `b`.
+fn seeded(strains: &[f64], b: usize) -> Vec<num_dual::Dual64> {
+    strains
+        .iter()
+        .enumerate()
+        .map(|(k, &x)| {
+            let x = num_dual::Dual64::from(x);
+            if k == b { x.derivative() } else { x }
+        })
+        .collect()
 }
 
 /// Every index quadruple of an `n`-dimensional fourth-order tensor.
@@ -450,12 +456,8 @@ pub fn principal_tangent<L: FiberLaw>(
     let n = stretches.len();
     let mut out = vec![vec![0.0; n]; n];
     for jcol in 0..n {
-        let e: Vec<Dual64> = (0..n)
-            .map(|k| {
-                let x = Dual64::from(stretches[k] - 1.0);
-                if k == jcol { x.derivative() } else { x }
-            })
-            .collect();
+        let strains: Vec<f64> = stretches.iter().map(|l| l - 1.0).collect();
+        let e = seeded(&strains, jcol);
         let (_, i, _) = principal_averages(law, kernel, &e)?;
         let jac: Dual64 = e.iter().fold(Dual64::from(1.0), |acc, &x| acc * (x + 1.0));
         for row in 0..n {
