@@ -5,7 +5,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use fibernet::PaperLaw;
-use fibernet::network::system::{Constraints, System};
+use fibernet::network::system::{Constraints, Evaluation, System};
 use fibernet::network::{
     GenerateOptions, Geometry, NetworkUniaxialOptions, generate, network_uniaxial,
 };
@@ -36,7 +36,16 @@ fn benches(c: &mut Criterion) {
         .collect();
     let mut g = c.benchmark_group("network 70x70 z12");
     g.sample_size(20);
+    // The solver's path: one `Evaluation` buffer reused across iterations.
+    let mut ev = Evaluation::default();
     g.bench_function("energy + gradient + Hessian", |b| {
+        b.iter(|| {
+            sys.evaluate_into(&net, &law, black_box(&x), true, &mut ev)
+                .unwrap()
+        })
+    });
+    // Fresh storage per call (`System::evaluate`): the first touch of new pages included.
+    g.bench_function("energy + gradient + Hessian, fresh buffers", |b| {
         b.iter(|| sys.evaluate(&net, &law, black_box(&x), true).unwrap())
     });
     let h = sys.evaluate(&net, &law, &x, true).unwrap().hessian;

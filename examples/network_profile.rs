@@ -12,7 +12,7 @@
 //! `ORDERING=amd` in the environment for faer's minimum degree instead of the nested dissection.
 //! The state is a uniform stretch of the reference (every fiber taut: the Hessian factors).
 use fibernet::PaperLaw;
-use fibernet::network::system::{Constraints, Ordering, System};
+use fibernet::network::system::{Constraints, Evaluation, Ordering, System};
 use fibernet::network::{GenerateOptions, Geometry, generate};
 use std::time::Instant;
 
@@ -78,10 +78,12 @@ fn main() {
         sys.factor_flops(),
         sys.supernodal()
     );
+    // `SX=0.97` for the bench's state (fibers of both signs of strain).
+    let sx: f64 = std::env::var("SX").map_or(1.03, |s| s.parse().expect("SX"));
     let x: Vec<[f64; 2]> = net
         .nodes()
         .iter()
-        .map(|p| [p[0] * 1.03, p[1] * 1.05])
+        .map(|p| [p[0] * sx, p[1] * 1.05])
         .collect();
     let (t, c) = (Instant::now(), cpu_seconds());
     let ev = sys.evaluate(&net, &law, &x, true).unwrap();
@@ -93,9 +95,27 @@ fn main() {
     if args.get(2).map(String::as_str) == Some("eval") {
         let mut s = 0.0;
         let reps: usize = args.get(3).map_or(200, |s| s.parse().unwrap());
+        // The solver's path: one buffer for every evaluation.
+        let mut buf = Evaluation::default();
+        let fresh = std::env::var("FRESH").is_ok();
+        let mut times = Vec::with_capacity(reps);
         for _ in 0..reps {
-            s += sys.evaluate(&net, &law, &x, true).unwrap().energy;
+            let t = Instant::now();
+            if fresh {
+                s += sys.evaluate(&net, &law, &x, true).unwrap().energy;
+            } else {
+                sys.evaluate_into(&net, &law, &x, true, &mut buf).unwrap();
+                s += buf.energy;
+            }
+            times.push(t.elapsed().as_secs_f64());
         }
+        times.sort_by(f64::total_cmp);
+        println!(
+            "evaluate{}: median {:.3} ms, best {:.3} ms",
+            if fresh { " (fresh buffers)" } else { "_into" },
+            1e3 * times[reps / 2],
+            1e3 * times[0]
+        );
         println!("{reps} evaluations {s}");
         return;
     }

@@ -5,7 +5,7 @@
 
 use fibernet::kernel::discrete::{Direction, discrete_stress};
 use fibernet::network::solver::minimize;
-use fibernet::network::system::{Constraints, System};
+use fibernet::network::system::{Constraints, Evaluation, System};
 use fibernet::network::{
     GenerateOptions, Geometry, Network, NetworkUniaxialOptions, SolverOptions, affine_fit,
     discrete_uniaxial_lateral, fiber_directions, generate, network_uniaxial, virial_stress,
@@ -37,6 +37,73 @@ fn small_net(side: f64, z: f64, seed: u64) -> Network {
         seed,
     ))
     .unwrap()
+}
+
+/// `evaluate_into` with one buffer reused over states (a mixed taut/buckled state, an error
+/// part-way through the fibers, a state near the lock, a gradient-only call between) gives
+/// every value of a fresh `evaluate`: it zeroes only the node-diagonal slots and overwrites
+/// the others, which is right only if every other slot has exactly one writer.
+#[test]
+fn a_reused_evaluation_buffer_equals_a_fresh_one() {
+    let net = small_net(8.0, 8.0, 5);
+    let law = PaperLaw::new(0.05, 0.3).unwrap();
+    let n = net.nodes().len();
+    let mut fixed = vec![false; 2 * n];
+    for &i in net.group("bottom").unwrap() {
+        fixed[2 * i] = true;
+        fixed[2 * i + 1] = true;
+    }
+    for &i in net.group("top").unwrap() {
+        fixed[2 * i + 1] = true;
+    }
+    let sys = System::new(&net, &Constraints { fixed }).unwrap();
+    let mut rng = Lcg(17);
+    let state = |sx: f64, sy: f64, noise: f64, rng: &mut Lcg| -> Vec<[f64; 2]> {
+        net.nodes()
+            .iter()
+            .map(|p| {
+                [
+                    p[0] * sx + noise * rng.next(),
+                    p[1] * sy + noise * rng.next(),
+                ]
+            })
+            .collect()
+    };
+    let mut buf = Evaluation::default();
+    let mut beyond = state(1.0, 1.0, 0.0, &mut rng);
+    // The last node moved far away: its fibers pass the lock, after most others are assembled.
+    let last = net.fibers().last().unwrap()[1];
+    beyond[last][0] += 5.0;
+    for (k, x) in [
+        state(0.97, 1.05, 0.02, &mut rng),
+        beyond,
+        state(1.1, 1.2, 0.01, &mut rng),
+        state(0.9, 1.27, 0.002, &mut rng),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let fresh = sys.evaluate(&net, &law, x, true);
+        assert_eq!(fresh.is_err(), k == 1, "state {k}");
+        let reused = sys.evaluate_into(&net, &law, x, true, &mut buf);
+        match fresh {
+            Err(e) => {
+                assert_eq!(reused.unwrap_err(), e, "state {k}");
+                continue;
+            }
+            Ok(fresh) => {
+                reused.unwrap();
+                assert_eq!(buf.hessian, fresh.hessian, "state {k}: Hessian");
+                assert_eq!(buf.gradient, fresh.gradient, "state {k}: gradient");
+                assert_eq!(buf.energy, fresh.energy, "state {k}: energy");
+                assert_eq!(buf.max_tension, fresh.max_tension);
+                assert_eq!(buf.energy_noise, fresh.energy_noise);
+                assert_eq!(buf.force_noise_bound, fresh.force_noise_bound);
+            }
+        }
+        sys.evaluate_into(&net, &law, x, false, &mut buf).unwrap();
+        assert!(buf.hessian.is_empty());
+    }
 }
 
 #[test]

@@ -4,7 +4,7 @@
 //! step cap that keeps every fiber below its lock.
 
 use super::graph::Network;
-use super::system::{Factor, System};
+use super::system::{Evaluation, Factor, System};
 use crate::law::FiberLaw;
 
 /// Tolerances of the equilibrium solver.
@@ -208,11 +208,14 @@ pub fn minimize_reusing<L: FiberLaw>(
     // Whether `factor` was made at the current state (else it is stale: a chord step).
     let mut fresh = false;
     let mut chord_residual: Option<f64> = None;
+    // One buffer for every iteration's evaluation (no fresh Hessian pages per iteration).
+    let mut ev = Evaluation::default();
     for it in 0..=opts.max_iterations {
-        let ev = sys.evaluate(net, law, x, true).map_err(|e| NewtonFailure {
-            reason: e.to_string(),
-            residual,
-        })?;
+        sys.evaluate_into(net, law, x, true, &mut ev)
+            .map_err(|e| NewtonFailure {
+                reason: e.to_string(),
+                residual,
+            })?;
         residual = relative_residual(sys, &ev.gradient, ev.max_tension);
         if residual > CHORD_START {
             // Far from the solution the Hessian changes too much between iterations.

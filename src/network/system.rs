@@ -129,6 +129,14 @@ pub struct System {
     slots: Vec<[u32; 10]>,
     /// For each fiber, whether its 4 degrees of freedom are all free (no slot is `u32::MAX`).
     interior: Vec<bool>,
+    /// For each fiber, whether the slots of its off-diagonal node block (`PAIRS` entries
+    /// [`OFF_BLOCK`]) receive no other contribution: [`System::evaluate_into`] then stores
+    /// them instead of adding, and they need no zeroing (with no duplicate fibers, every fiber).
+    stores: Vec<bool>,
+    /// The slots some fiber adds into (the node-diagonal blocks, any off-diagonal block of a
+    /// duplicated fiber, the diagonal of a free dof without fibers): the only ones zeroed
+    /// before an assembly into a reused buffer (a few per node, against 50 per node in all).
+    accumulated: Vec<u32>,
     diag: Vec<usize>,
     /// `1/L0` of every fiber.
     inv_rest: Vec<f64>,
@@ -152,6 +160,13 @@ fn max_coordinate(x: &[[f64; 2]]) -> f64 {
 /// Fibers per block of [`System::evaluate`]'s three passes.
 const BLOCK: usize = 128;
 
+/// The entries of `PAIRS` in a fiber's off-diagonal node block, `(i, j)`: written by that
+/// fiber alone (unless it is duplicated).
+const OFF_BLOCK: [usize; 4] = [2, 3, 5, 6];
+/// The other entries of `PAIRS` (the node-diagonal blocks `(i, i)` and `(j, j)`), summed over
+/// the fibers at a node.
+const ON_BLOCK: [usize; 6] = [0, 1, 4, 7, 8, 9];
+
 /// The per-fiber values of one block of [`System::evaluate`]: the fiber vector, length and
 /// strain (first pass), and `(T, T', U)` (second pass).
 struct Block {
@@ -159,6 +174,9 @@ struct Block {
     l: [f64; BLOCK],
     e: [f64; BLOCK],
     response: [(f64, f64, f64); BLOCK],
+    /// The block's taut (`e >= 0`) and buckled fibers, for the law pass.
+    taut: [u8; BLOCK],
+    buckled: [u8; BLOCK],
 }
 
 impl Default for Block {
@@ -168,6 +186,8 @@ impl Default for Block {
             l: [0.0; BLOCK],
             e: [0.0; BLOCK],
             response: [(0.0, 0.0, 0.0); BLOCK],
+            taut: [0; BLOCK],
+            buckled: [0; BLOCK],
         }
     }
 }
@@ -187,7 +207,9 @@ const PAIRS: [(usize, usize); 10] = [
 ];
 
 /// One evaluation of the energy, the forces and (optionally) the Hessian.
-#[derive(Debug, Clone)]
+///
+/// `Default` is an empty evaluation, a buffer for [`System::evaluate_into`].
+#[derive(Debug, Clone, Default)]
 pub struct Evaluation {
     /// `E(x)`.
     pub energy: f64,
@@ -281,6 +303,31 @@ impl System {
             .iter()
             .map(|s| s.iter().all(|&v| v != u32::MAX))
             .collect();
+        let mut count = vec![0u32; row_idx.len()];
+        for s in &slots {
+            for &v in s.iter().filter(|&&v| v != u32::MAX) {
+                count[v as usize] += 1;
+            }
+        }
+        let stores: Vec<bool> = slots
+            .iter()
+            .map(|s| {
+                OFF_BLOCK
+                    .iter()
+                    .all(|&q| s[q] == u32::MAX || count[s[q] as usize] == 1)
+            })
+            .collect();
+        let mut stored = vec![false; row_idx.len()];
+        for (s, _) in slots.iter().zip(&stores).filter(|(_, st)| **st) {
+            for &q in &OFF_BLOCK {
+                if s[q] != u32::MAX {
+                    stored[s[q] as usize] = true;
+                }
+            }
+        }
+        let accumulated = (0..row_idx.len() as u32)
+            .filter(|&v| !stored[v as usize])
+            .collect();
         let diag = (0..n_free).map(|c| col_ptr[c + 1] - 1).collect();
         let symbolic = SymbolicSparseColMat::new_checked(n_free, n_free, col_ptr, None, row_idx);
         let fwd = match ordering {
@@ -314,6 +361,8 @@ impl System {
             llt_symbolic,
             slots,
             interior,
+            stores,
+            accumulated,
             diag,
             inv_rest: net.rest_lengths().iter().map(|l| l.recip()).collect(),
             max_degree: {
@@ -393,17 +442,48 @@ impl System {
         x: &[[f64; 2]],
         hessian: bool,
     ) -> Result<Evaluation, FiberError> {
+        let mut out = Evaluation::default();
+        self.evaluate_into(net, law, x, hessian, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`System::evaluate`] into `out`, reusing its gradient and Hessian storage: a solver that
+    /// evaluates many states keeps one buffer, which is neither allocated nor cleared again
+    /// (each entry of a fiber's off-diagonal node block is written by that fiber alone and is
+    /// overwritten; only the node-diagonal entries, a few per node, are zeroed). Every value
+    /// equals that of [`System::evaluate`]; without `hessian`, `out.hessian` is left empty. On
+    /// an error `out` holds no meaningful values.
+    ///
+    /// # Errors
+    /// As [`System::evaluate`].
+    pub fn evaluate_into<L: FiberLaw>(
+        &self,
+        net: &Network,
+        law: &L,
+        x: &[[f64; 2]],
+        hessian: bool,
+        out: &mut Evaluation,
+    ) -> Result<(), FiberError> {
         let lock = law.lock_strain();
         let mut energy = 0.0;
-        let mut gradient = vec![0.0; 2 * x.len()];
+        let gradient = &mut out.gradient;
+        gradient.clear();
+        gradient.resize(2 * x.len(), 0.0);
         let mut max_tension: f64 = 0.0;
         let mut noise = 0.0;
         let mut max_stiffness: f64 = 0.0;
-        let mut h = if hessian {
-            vec![0.0; self.nonzeros()]
+        let h = &mut out.hessian;
+        if !hessian {
+            h.clear();
+        } else if h.len() == self.nonzeros() {
+            // A reused buffer: the stored slots are overwritten below, the others start at 0.
+            for &v in &self.accumulated {
+                h[v as usize] = 0.0;
+            }
         } else {
-            Vec::new()
-        };
+            h.clear();
+            h.resize(self.nonzeros(), 0.0);
+        }
         let fibers = net.fibers();
         let rest = net.rest_lengths();
         // Three passes over each block of fibers (geometry, law, assembly): the law's long
@@ -438,12 +518,25 @@ impl System {
                 blk.l[k] = l;
                 blk.e[k] = e;
             }
-            for (r, &e) in blk.response[..m].iter_mut().zip(&blk.e[..m]) {
-                *r = fiber_response(law, e);
+            // The law on the taut fibers, then on the buckled ones: the sign of the strain
+            // alternates at random along the fibers of a mixed state, and one loop would
+            // mispredict the branch between the law's two sides for about every other fiber.
+            let (mut nt, mut nb) = (0, 0);
+            for (k, &e) in blk.e[..m].iter().enumerate() {
+                blk.taut[nt] = k as u8;
+                blk.buckled[nb] = k as u8;
+                let buckled = usize::from(e < 0.0);
+                nt += 1 - buckled;
+                nb += buckled;
+            }
+            for &k in blk.taut[..nt].iter().chain(&blk.buckled[..nb]) {
+                let k = usize::from(k);
+                blk.response[k] = fiber_response(law, blk.e[k]);
             }
             let inv_rest = &self.inv_rest[start..end];
             let slots = &self.slots[start..end];
             let interior = &self.interior[start..end];
+            let stores = &self.stores[start..end];
             let (ls, es, ds, rs) = (&blk.l[..m], &blk.e[..m], &blk.d[..m], &blk.response[..m]);
             for k in 0..m {
                 let [i, j] = fib[k];
@@ -472,30 +565,39 @@ impl System {
                     // The 10 upper-triangle entries of `[K, -K; -K, K]` in `PAIRS` order.
                     let v = [kxx, kxy, -kxx, -kxy, kyy, -kxy, -kyy, kxx, kxy, kyy];
                     let s = &slots[k];
-                    if interior[k] {
-                        for q in 0..10 {
+                    if interior[k] && stores[k] {
+                        for q in ON_BLOCK {
                             h[s[q] as usize] += v[q];
                         }
+                        for q in OFF_BLOCK {
+                            h[s[q] as usize] = v[q];
+                        }
                     } else {
-                        for q in 0..10 {
+                        for q in ON_BLOCK {
                             if s[q] != u32::MAX {
                                 h[s[q] as usize] += v[q];
+                            }
+                        }
+                        for q in OFF_BLOCK {
+                            if s[q] != u32::MAX {
+                                if stores[k] {
+                                    h[s[q] as usize] = v[q];
+                                } else {
+                                    h[s[q] as usize] += v[q];
+                                }
                             }
                         }
                     }
                 }
             }
         }
-        Ok(Evaluation {
-            energy,
-            gradient,
-            max_tension,
-            energy_noise: 8.0 * f64::EPSILON * (energy.abs() + noise),
-            force_noise_bound: FORCE_NOISE
-                * self.max_degree as f64
-                * (max_stiffness * 2.0 * max_coordinate(x) + max_tension),
-            hessian: h,
-        })
+        out.energy = energy;
+        out.max_tension = max_tension;
+        out.energy_noise = 8.0 * f64::EPSILON * (energy.abs() + noise);
+        out.force_noise_bound = FORCE_NOISE
+            * self.max_degree as f64
+            * (max_stiffness * 2.0 * max_coordinate(x) + max_tension);
+        Ok(())
     }
 
     /// The rounding level of each nodal force component at `x`: `16 eps sum_f (T'_f (|x_i| +
