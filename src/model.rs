@@ -386,13 +386,17 @@ impl<L: FiberLaw + Clone> Model<L> {
     }
 
     /// Every closed-form limit in three dimensions (small strain, the spherical cell's far
-    /// field, lock).
+    /// field, lock), and the collapse stretch of stretch thinning ([`Model::held_collapse`]).
     ///
     /// # Errors
-    /// As [`crate::analytic::sphere_limits::limits`].
+    /// As [`crate::analytic::sphere_limits::limits`] and [`Model::held_collapse`].
     pub fn limits_sphere(&self) -> Result<SphereLimits, FiberError> {
-        let l = crate::analytic::sphere_limits::limits(&self.law)?;
+        let mut l = crate::analytic::sphere_limits::limits(&self.law)?;
         not_nan(l.nu_c + l.e0_zz + l.n3 + l.fb_far, "the limits")?;
+        if let Some(c) = self.held_collapse()? {
+            l.held_collapse = Some(c.stretch);
+            l.held_collapse_reduced = c.reduced;
+        }
         Ok(l)
     }
 

@@ -213,6 +213,51 @@ fn limits_dim3() {
     assert!(out.contains("n3"));
 }
 
+/// `limits --dim 3` prints the collapse stretch of stretch thinning: against
+/// tools/ref_held_collapse.py (tests/data/held_collapse.json, mpmath); none with the unit kernel.
+#[test]
+fn limits_dim3_prints_the_held_collapse() {
+    let data: serde_json::Value =
+        serde_json::from_str(include_str!("data/held_collapse.json")).unwrap();
+    let case = |name: &str| {
+        data["cases"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["case"] == name)
+            .unwrap_or_else(|| panic!("{name}"))
+            .clone()
+    };
+    let num = |v: &serde_json::Value| v.as_str().unwrap().parse::<f64>().unwrap();
+    let paper = case("paper_0.05_0.3");
+    let v = json(&[
+        "limits",
+        "--dim",
+        "3",
+        "--eta",
+        "0.05",
+        "--eps-star",
+        "0.3",
+        "--json",
+    ]);
+    let lz = v["held_collapse"].as_f64().unwrap();
+    assert!((lz / num(&paper["lz_c"]) - 1.0).abs() < 1e-14, "{lz}");
+    let x = v["held_collapse_reduced"].as_f64().unwrap();
+    assert!((x / num(&paper["reduced_c"]) - 1.0).abs() < 1e-13, "{x}");
+    let linear = json(&["limits", "--dim", "3", "--law", "linear", "--json"]);
+    let lz = linear["held_collapse"].as_f64().unwrap();
+    assert!(
+        (lz / num(&case("linear")["lz_c"]) - 1.0).abs() < 1e-14,
+        "{lz}"
+    );
+    assert!(linear.get("held_collapse_reduced").is_none());
+    let unit = json(&[
+        "limits", "--dim", "3", "--eta", "0.05", "--kernel", "unit", "--json",
+    ]);
+    assert!(unit.get("held_collapse").is_none(), "{unit}");
+    assert!(unit["n3"].is_number());
+}
+
 #[test]
 fn adversarial_arguments() {
     let refuse = |args: &[&str]| assert!(answered(args).is_none(), "{args:?} was answered");

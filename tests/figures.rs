@@ -48,7 +48,7 @@ const EXPECTED: [&str; 34] = [
 ];
 
 /// The three-dimensional panels (not in the paper), in the order `render_3d` writes them.
-const EXPECTED_3D: [&str; 14] = [
+const EXPECTED_3D: [&str; 15] = [
     "fig-sphere-exponent.svg",
     "fig-sphere-cell-u.svg",
     "fig-sphere-cell-k.svg",
@@ -62,6 +62,7 @@ const EXPECTED_3D: [&str; 14] = [
     "fig-sphere-uniaxial-fb.svg",
     "fig-sphere-held-nu.svg",
     "fig-saenopy-shear.svg",
+    "fig-saenopy-shear-normal.svg",
     "fig-saenopy-extension.svg",
 ];
 
@@ -606,8 +607,10 @@ fn every_3d_panel_is_rendered_as_well_formed_svg() {
     }
     assert_eq!(series("fig-sphere-uniaxial-nu.svg"), 8);
     assert_eq!(series("fig-sphere-uniaxial-fb.svg"), 8);
-    // Three eta and the linear law, free and held.
-    assert_eq!(series("fig-sphere-held-nu.svg"), 8);
+    // Two eta and the linear law, free and held.
+    assert_eq!(series("fig-sphere-held-nu.svg"), 6);
+    // sigma_xx, sigma_yy, sigma_zz over sigma_xy for the collagen law and for linear fibers.
+    assert_eq!(series("fig-saenopy-shear-normal.svg"), 6);
     // 3D and 2D curves and their linear-fiber lines.
     assert_eq!(series("fig-saenopy-shear.svg"), 4);
     assert_eq!(series("fig-saenopy-extension.svg"), 4);

@@ -13,7 +13,7 @@ fn sphere_panels_render() {
         std::path::PathBuf::from,
     );
     let m = render_3d(&dir).expect("render_3d");
-    assert_eq!(m.len(), 14);
+    assert_eq!(m.len(), 15);
     let sphere = render_sphere(&dir).expect("render_sphere");
     let threed = render_threed(&dir).expect("render_threed");
     assert_eq!(sphere.len() + threed.len(), m.len());
@@ -54,18 +54,18 @@ fn the_cli_writes_the_3d_set() {
         .lines()
         .map(str::to_string)
         .collect();
-    assert_eq!(lines.len(), 14);
+    assert_eq!(lines.len(), 15);
     assert!(
         lines[0].ends_with("fig-sphere-exponent.svg"),
         "{}",
         lines[0]
     );
     assert!(
-        lines[13].ends_with("fig-saenopy-extension.svg"),
+        lines[14].ends_with("fig-saenopy-extension.svg"),
         "{}",
-        lines[13]
+        lines[14]
     );
-    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 14);
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 15);
     std::fs::remove_dir_all(&dir).ok();
     let bad = std::process::Command::new(env!("CARGO_BIN_EXE_fibernet"))
         .args(["figures", "--set", "4d", "--out"])

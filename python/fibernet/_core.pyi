@@ -205,6 +205,8 @@ class SphereLimits(_Record[float]):
     fb_far: float
     nu_lock: float | None
     fb_lock: float | None
+    held_collapse: float | None
+    held_collapse_reduced: float | None
     def __init__(self, *values: Any) -> None: ...
 
 class FarFieldCurve(_Record[T]):

@@ -336,6 +336,11 @@ record_class! {
         nu_lock,
         /// Buckled fraction `1/(1 + eps*)` at the lock (`None` without a lock).
         fb_lock,
+        /// The collapse stretch `lz_c` of stretch thinning (`Model.held_collapse()`; `None`
+        /// where there is none: the unit kernel, or a collapse beyond the lock).
+        held_collapse,
+        /// `(lz_c - 1)/eps*` (`None` without a lock or a collapse).
+        held_collapse_reduced,
     }
 }
 
@@ -343,7 +348,8 @@ record_from! { SphereLimits for fibernet::analytic::sphere_limits::SphereLimits 
     eta: |l| l.eta, eps_star: |l| l.eps_star, nu_c: |l| l.nu_c, alpha0_c: |l| l.alpha0_c,
     e0_zz: |l| l.e0_zz, fb_small: |l| l.fb_small, rho_slope: |l| l.rho_slope, n3: |l| l.n3,
     alpha0_far: |l| l.alpha0_far, fb_far: |l| l.fb_far, nu_lock: |l| l.nu_lock,
-    fb_lock: |l| l.fb_lock,
+    fb_lock: |l| l.fb_lock, held_collapse: |l| l.held_collapse,
+    held_collapse_reduced: |l| l.held_collapse_reduced,
 }}
 
 record_class! {

@@ -37,6 +37,15 @@ pub struct SphereLimits {
     /// Buckled fraction `1/(1 + eps*)` at the lock, with a finite `eps*`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fb_lock: Option<f64>,
+    /// The collapse stretch `lz_c` of 3D stretch thinning (`F = diag(lz, 1, lx)`: `lx -> 0` as
+    /// `lz -> lz_c`, no equilibrium beyond), where it exists. Not a closed form but the root of
+    /// a 2D integral (docs/MODEL.md §12): [`limits`] leaves it `None`, and the façade's
+    /// `Model::limits_sphere` fills it (virial kernel; the unit kernel has no collapse).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub held_collapse: Option<f64>,
+    /// `(lz_c - 1)/eps*` of [`SphereLimits::held_collapse`], with a lock.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub held_collapse_reduced: Option<f64>,
 }
 
 /// Evaluate every 3D limit of `law`.
@@ -69,5 +78,7 @@ pub fn limits<L: FiberLaw>(law: &L) -> Result<SphereLimits, FiberError> {
         fb_far: sphere_far_field::fb_far(eta)?,
         nu_lock: es.map(lock::nu_lock).transpose()?,
         fb_lock: es.map(sphere_far_field::fb_lock).transpose()?,
+        held_collapse: None,
+        held_collapse_reduced: None,
     })
 }

@@ -176,17 +176,21 @@ pub fn newton_in_bracket<R: Residual>(
         let (x_prev, f_prev) = (x, fx);
         x = x_new;
         if step <= h {
-            return confirm(&mut f, x, h, (x_prev, f_prev), solver);
+            return confirm(&mut f, x, h, (x_prev, f_prev), (a, b), solver);
         }
     }
     Err(fail("300 steps without convergence".into()))
 }
 
+/// Confirm the converged Newton iterate `x` by a sign change of the residual within a few `h`;
+/// where the residual's rounding noise is larger than its change over that distance (a residual
+/// computed by quadrature, near a root of tiny slope), bisect the bracket `(a, b)` instead.
 fn confirm<R: Residual>(
     f: &mut R,
     x: f64,
     h: f64,
     (x_prev, f_prev): (f64, f64),
+    (a, b): (f64, f64),
     solver: &'static str,
 ) -> Result<f64, FiberError> {
     // Cheapest proof: the last evaluated point x_prev is within h of x; one evaluation just past
@@ -211,6 +215,30 @@ fn confirm<R: Residual>(
             if fs == 0.0 || fs.signum() != fx.signum() {
                 return Ok(x);
             }
+        }
+    }
+    // The residual's rounding noise exceeds its change over 64 h about `x`. Bisection of the
+    // bracket keeps `f(a) < 0 < f(b)` at every step, so it ends at a sign change of the computed
+    // residual within `h`: a root to the residual's own rounding level (at most ~2100 halvings,
+    // from the widest bracket of doubles to the narrowest).
+    let (mut a, mut b) = (a, b);
+    for _ in 0..2200 {
+        let m = 0.5 * (a + b);
+        let hm = h.max(4.0 * f64::EPSILON * m.abs());
+        if (b - a).abs() <= 2.0 * hm || m == a || m == b {
+            return Ok(m);
+        }
+        let (fm, _) = f.eval(m, false)?;
+        if fm == 0.0 {
+            return Ok(m);
+        }
+        if !fm.is_finite() {
+            break;
+        }
+        if fm < 0.0 {
+            a = m;
+        } else {
+            b = m;
         }
     }
     Err(FiberError::NoConvergence {
@@ -263,6 +291,32 @@ mod tests {
         let f = |x: f64, _: bool| Ok((x.powi(3) - 0.001, 1e-9));
         let r = newton_bracketed(f, 0.5, -1.0, 1.0, Tolerance::default(), "t").unwrap();
         assert!((r - 0.1).abs() < 1e-15);
+    }
+
+    /// A residual computed with a bias (a quadrature's rounding): just left of its true root
+    /// `c` it sits on a plateau of tiny positive values, `1e-19`, for a width of `1e-9`, where
+    /// the Newton step `f/f'` is below the tolerance but no sign change lies within 64 h. The
+    /// bisection of the bracket then finds the computed residual's sign change, at the
+    /// plateau's left end. (Before the bisection was added, this failed with "no sign change".)
+    #[test]
+    fn a_biased_residual_is_bisected_to_its_sign_change() {
+        let c = 0.3;
+        let f = |x: f64, _: bool| {
+            let v = if x >= c {
+                1e-3 * (x - c) + 1e-19
+            } else if x > c - 1e-9 {
+                1e-19
+            } else {
+                1e-3 * (x - c + 1e-9)
+            };
+            Ok((v, 1e-3))
+        };
+        let tol = Tolerance {
+            abs: 0.0,
+            rel: 4.0 * f64::EPSILON,
+        };
+        let r = newton_bracketed(f, 0.9, 0.0, 1.0, tol, "t").unwrap();
+        assert!((r - (c - 1e-9)).abs() < 1e-15, "{r}");
     }
 
     #[test]

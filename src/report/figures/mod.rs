@@ -19,7 +19,8 @@
 //! `fig-sphere-cell-*.svg`, [`render_sphere`]); 3D uniaxial stretch (`nu`, `S3`, `rho`, `fb`
 //! against the reduced stretch, `fig-sphere-uniaxial-*.svg`), stretch thinning beside free sides
 //! (`fig-sphere-held-nu.svg`) and saenopy's collagen law in simple shear and extension, 3D and
-//! 2D (`fig-saenopy-shear.svg`, `fig-saenopy-extension.svg`) ([`render_threed`]).
+//! 2D, with the normal stresses of shear (`fig-saenopy-shear.svg`, `fig-saenopy-shear-normal.svg`,
+//! `fig-saenopy-extension.svg`) ([`render_threed`]).
 //! `fibernet figures --out DIR` writes both groups, the paper's first; `--set paper` or
 //! `--set 3d` writes one.
 //!
@@ -146,7 +147,7 @@ pub fn render_set(dir: &Path, set: FigureSet) -> Result<Vec<Manifest>, FigureErr
 /// `fig-sphere-exponent.svg`, `fig-sphere-cell-{u,k,s3,rho,fb,exponent}.svg`), then 3D uniaxial
 /// stretch, stretch thinning and saenopy's law in shear and extension ([`render_threed`]:
 /// `fig-sphere-uniaxial-{nu,s3,rho,fb}.svg`, `fig-sphere-held-nu.svg`, `fig-saenopy-shear.svg`,
-/// `fig-saenopy-extension.svg`).
+/// `fig-saenopy-shear-normal.svg`, `fig-saenopy-extension.svg`).
 ///
 /// # Errors
 /// As [`render_all`].

@@ -306,8 +306,8 @@ pub(crate) enum Legend {
 }
 
 /// Points marked on a panel (filled black dots, one legend entry for all of them): values
-/// quoted in the paper, drawn beside the computed curves (the hollow markers are data points,
-/// [`Points`]).
+/// quoted in the paper drawn beside the computed curves, or special points of the curves (the
+/// collapse of stretch thinning); the hollow markers are data points, [`Points`].
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Marks {
     pub label: String,

@@ -5,11 +5,11 @@
 //! shear and extension stress-strain curves of saenopy's semi-affine fiber law at the collagen
 //! parameters of saenopy's documentation. Written by [`render_threed`].
 
-use super::plot::{Axis, Curve, Legend, Plot, Stroke};
+use super::plot::{Axis, Curve, Ink, Legend, Marker, Marks, Plot, Points, Stroke};
 use super::{ETAS, FigureError, LINEAR_LABEL, Manifest, eta_label, kernel_name, write_all};
 use crate::kernel::general::{Dim, Rheometer, rheometer};
 use crate::problems::uniaxial::UniaxialPoint;
-use crate::problems::uniaxial_sphere::{sweep_held_sphere, sweep_uniaxial_sphere};
+use crate::problems::uniaxial_sphere::{held_collapse, sweep_held_sphere, sweep_uniaxial_sphere};
 use crate::{FiberLaw, Kernel, PaperLaw, SaenopyLaw};
 use std::path::Path;
 
@@ -21,11 +21,7 @@ const SWEEP: usize = 120;
 const KERNEL: Kernel = Kernel::Virial;
 const X_LABEL: &str = "(λ_{z} − 1)/ε*";
 /// The buckling ratios of the stretch-thinning panel.
-const HELD_ETAS: [f64; 3] = [0.05, 0.2, 0.5];
-/// The largest reduced stretch of the held paths: just below the collapse of stretch thinning
-/// at `eta = 0.05`, `X_c = 0.9097` (beyond it no equilibrium exists; MODEL.md §12). The paths of
-/// the stiffer laws collapse later (`eta = 0.2` at `X_c = 0.9961`) and are cut at the same `X`.
-const HELD_MAX: f64 = 0.9;
+const HELD_ETAS: [f64; 2] = [0.05, 0.2];
 
 /// saenopy's collagen parameters, `SemiAffineFiberMaterial(1645, 0.0008, 0.0075, 0.033)`: the
 /// material of the relaxation and regularization examples of saenopy's documentation
@@ -155,12 +151,15 @@ fn uniaxial_panels() -> Result<Vec<Plot>, FigureError> {
 }
 
 /// Stretch thinning (`y` held) beside free uniaxial stretch: `nu` against the reduced stretch.
+/// Each held path ends where stretch thinning collapses (`lambda_x -> 0` at `lz_c`, beyond which
+/// no equilibrium exists, MODEL.md §12; marked by a dot at `nu = 1/(lz_c - 1)`), or at the lock
+/// when the collapse lies beyond it.
 fn held_panel() -> Result<Plot, FigureError> {
     let mut p = Plot::new(
         "fig-sphere-held-nu.svg",
         "3D stretch thinning (y held, dotted) beside free sides (solid): ν",
         &format!(
-            "sphere, ε* = {EPS}; held paths end at (λ_{{z}} − 1)/ε* = {HELD_MAX}; {}",
+            "sphere, ε* = {EPS}; held: up to the collapse λ_{{x}} → 0 (dot) or the lock; {}",
             kernel_name(KERNEL)
         ),
         Axis::lin(X_LABEL, 0.0, 1.0),
@@ -175,9 +174,19 @@ fn held_panel() -> Result<Plot, FigureError> {
         })
         .collect::<Result<_, FigureError>>()?;
     laws.push(("linear".into(), ETAS.len(), PaperLaw::material_linear()));
+    let mut collapses = Vec::new();
     for (label, colour, law) in &laws {
         let free = sweep_uniaxial_sphere(law, KERNEL, SWEEP, EPS)?;
-        let held = sweep_held_sphere(law, KERNEL, SWEEP, HELD_MAX * EPS)?;
+        // Up to the collapse where it comes before the panel's end (the lock, or for the
+        // material-linear reference the stretch scale `EPS`), else to that end.
+        let end = match held_collapse(law, KERNEL)? {
+            Some(c) if c.strain < EPS => {
+                collapses.push((c.strain / EPS, 1.0 / c.strain));
+                c.strain
+            }
+            _ => EPS,
+        };
+        let held = sweep_held_sphere(law, KERNEL, SWEEP, end)?;
         p.curve(Curve::new(
             format!("{label}, free"),
             Stroke::Solid(*colour),
@@ -191,6 +200,10 @@ fn held_panel() -> Result<Plot, FigureError> {
                 .collect(),
         ));
     }
+    p.marks = Some(Marks {
+        label: "collapse of stretch thinning: λ_{x} → 0".into(),
+        points: collapses,
+    });
     Ok(p)
 }
 
@@ -207,6 +220,9 @@ fn rheometer_stress<L: FiberLaw>(
         Rheometer::Extension => p.cauchy[0][0],
     })
 }
+
+/// Every how many strains of a rheometer curve `dW/dgamma` is marked.
+const DW_EVERY: usize = 12;
 
 /// Strains log-spaced over `[lo, hi]`.
 fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
@@ -273,6 +289,20 @@ fn rheometer_panel(kind: Rheometer) -> Result<Plot, FigureError> {
             .map(|&s| Ok((s, rheometer_stress(&law, dim, kind, at(s))?)))
             .collect::<Result<Vec<_>, FigureError>>()?;
         p.curve(Curve::new(format!("{name}, {what}"), Stroke::Solid(i), pts));
+        // `dW/dgamma`, the rheometer's work-conjugate stress, computed on its own: in simple shear
+        // `J = 1` and `sigma_xy = P_xy`, in extension `J = gamma` and `sigma_xx = P_xx`, so it
+        // falls on the Cauchy curve.
+        let dw = strains
+            .iter()
+            .step_by(DW_EVERY)
+            .map(|&s| Ok((s, rheometer(&law, KERNEL, dim, kind, at(s))?.dw_dgamma, 0.0)))
+            .collect::<Result<Vec<_>, FigureError>>()?;
+        p.points.push(Points {
+            label: Some(format!("{name}: dW/dγ")),
+            marker: Marker::Circle,
+            ink: Ink::Palette(i),
+            points: dw,
+        });
     }
     let (m3, m2) = (
         linear_modulus(Dim::Three, kind),
@@ -295,19 +325,68 @@ fn rheometer_panel(kind: Rheometer) -> Result<Plot, FigureError> {
     Ok(p)
 }
 
+/// The normal stresses of simple shear in 3D, `sigma_xx`, `sigma_yy`, `sigma_zz` over the shear
+/// stress `sigma_xy`, for saenopy's collagen law (solid) and for linear fibers (dotted, the same
+/// `k` and nothing else). Every isotropic elastic solid has `sigma_xx - sigma_yy = gamma
+/// sigma_xy` (Rivlin's universal relation), and linear fibers have ratios of order `gamma`; the
+/// buckling fibers give ratios of order one already at small strain. `sigma_yy > 0`: at a fixed
+/// gap the network pulls the plates together, the negative normal force of fiber gels.
+fn shear_normal_panel() -> Result<Plot, FigureError> {
+    let (lo, hi) = (0.001, 0.3);
+    let mut p = Plot::new(
+        "fig-saenopy-shear-normal.svg",
+        "Simple shear in 3D: normal stresses over the shear stress, σ_{ii}/σ_{xy}",
+        "solid: saenopy's collagen law of the shear panel; dotted: linear fibers; virial kernel",
+        Axis::log("shear strain γ", lo, hi),
+        Axis::lin("σ_{ii}/σ_{xy}", 0.0, 1.4),
+        Legend::UpperLeft,
+    );
+    let strains = log_grid(lo, hi, 160);
+    let collagen = collagen()?;
+    let linear = SaenopyLaw::new(SAENOPY_COLLAGEN.0, None, None, None)?;
+    for (law, name, linear_law) in [(&collagen, "collagen", false), (&linear, "linear", true)] {
+        let states = strains
+            .iter()
+            .map(|&g| {
+                Ok((
+                    g,
+                    rheometer(law, KERNEL, Dim::Three, Rheometer::Shear, g)?.cauchy,
+                ))
+            })
+            .collect::<Result<Vec<_>, FigureError>>()?;
+        for (i, axis) in ["xx", "yy", "zz"].into_iter().enumerate() {
+            let stroke = if linear_law {
+                Stroke::Guide(i)
+            } else {
+                Stroke::Solid(i)
+            };
+            p.curve(Curve::new(
+                format!("{name}: σ_{{{axis}}}/σ_{{xy}}"),
+                stroke,
+                states
+                    .iter()
+                    .map(|(g, c)| (*g, c[i][i] / c[0][1]))
+                    .collect(),
+            ));
+        }
+    }
+    Ok(p)
+}
+
 /// Every 3D panel of this module, in order: the four uniaxial ones, stretch thinning, shear,
-/// extension.
+/// the normal stresses of shear, extension.
 fn plots() -> Result<Vec<Plot>, FigureError> {
     let mut out = uniaxial_panels()?;
     out.push(held_panel()?);
     out.push(rheometer_panel(Rheometer::Shear)?);
+    out.push(shear_normal_panel()?);
     out.push(rheometer_panel(Rheometer::Extension)?);
     Ok(out)
 }
 
 /// Render the 3D uniaxial, stretch-thinning and saenopy rheometer panels into `dir` (created if
 /// missing): `fig-sphere-uniaxial-{nu,s3,rho,fb}.svg`, `fig-sphere-held-nu.svg`,
-/// `fig-saenopy-shear.svg`, `fig-saenopy-extension.svg`.
+/// `fig-saenopy-shear.svg`, `fig-saenopy-shear-normal.svg`, `fig-saenopy-extension.svg`.
 ///
 /// # Errors
 /// As [`super::render_all`].
@@ -336,7 +415,7 @@ mod tests {
     #[test]
     fn the_drawn_data_meets_the_linear_limits() {
         let ps = plots().unwrap();
-        assert_eq!(ps.len(), 7);
+        assert_eq!(ps.len(), 8);
         for p in &ps {
             for c in &p.curves {
                 assert!(c.points.len() >= 2, "{}", p.file);
@@ -403,6 +482,72 @@ mod tests {
             .last()
             .unwrap();
         assert!(last.1 / (k * last.0 / 15.0) > 3.0, "{last:?}");
+    }
+
+    /// The held panel: each `eta` of [`HELD_ETAS`] whose collapse comes before the lock ends at
+    /// it (`X_c` from `held_collapse`, whose values tests/uniaxial_held.rs checks against
+    /// tools/ref_held_collapse.py), its last point just below the dot `(X_c, 1/(lz_c - 1))`.
+    #[test]
+    fn held_paths_end_at_their_collapse() {
+        let p = held_panel().unwrap();
+        let marks = &p.marks.as_ref().unwrap().points;
+        // eta = 0.05 (X_c = 0.9097) and 0.2 (X_c = 0.9961) collapse before the lock; the linear
+        // reference (lz_c = 4.31, beyond the panel) does not.
+        assert_eq!(marks.len(), 2, "{marks:?}");
+        for (&(xc, nu_c), eta) in marks.iter().zip([0.05, 0.2]) {
+            let c = curve(&p, &format!("{}, y held", eta_label(eta)));
+            let &(x, nu) = c.points.last().unwrap();
+            assert!(x < xc && xc - x < 1e-4 * xc, "eta {eta}: {x} vs {xc}");
+            // nu = (1 - lx)/(lz - 1) -> 1/(lz_c - 1) as lx -> 0 (linearly in lz_c - lz).
+            assert!((nu / nu_c - 1.0).abs() < 1e-3, "eta {eta}: {nu} vs {nu_c}");
+        }
+        assert!((marks[0].0 - 0.9097018094587623).abs() < 1e-12);
+    }
+
+    /// Rivlin's universal relation of simple shear, `sigma_xx - sigma_yy = gamma sigma_xy`, on
+    /// every drawn point (both laws); the collagen ratios are of order one at small strain, the
+    /// linear fibers' of order `gamma`.
+    #[test]
+    fn shear_normal_stresses_obey_the_universal_relation() {
+        let p = shear_normal_panel().unwrap();
+        for name in ["collagen", "linear"] {
+            let xx = &curve(&p, &format!("{name}: σ_{{xx}}/σ_{{xy}}")).points;
+            let yy = &curve(&p, &format!("{name}: σ_{{yy}}/σ_{{xy}}")).points;
+            for (a, b) in xx.iter().zip(yy) {
+                assert!(
+                    (a.1 - b.1 - a.0).abs() < 1e-12 * (1.0 + a.1.abs()),
+                    "{a:?} {b:?}"
+                );
+            }
+            let small = xx[0];
+            if name == "collagen" {
+                assert!(small.1 > 0.1, "{small:?}");
+            } else {
+                assert!(small.1 < 3.0 * small.0, "{small:?}");
+            }
+        }
+    }
+
+    /// The `dW/dgamma` circles of the rheometer panels lie on the Cauchy curves (`sigma_xy = P_xy`
+    /// in shear, `sigma_xx = P_xx` in extension: computed independently, by `rheometer`'s
+    /// `dw_dgamma` and by its Cauchy stress).
+    #[test]
+    fn dw_dgamma_marks_lie_on_the_stress_curves() {
+        for kind in [Rheometer::Shear, Rheometer::Extension] {
+            let p = rheometer_panel(kind).unwrap();
+            assert_eq!(p.points.len(), 2);
+            for (pts, c) in p.points.iter().zip(&p.curves) {
+                assert!(pts.points.len() >= 10);
+                for (k, q) in pts.points.iter().enumerate() {
+                    let on = c.points[k * DW_EVERY];
+                    assert_eq!(on.0, q.0);
+                    assert!(
+                        (q.1 / on.1 - 1.0).abs() < 1e-13,
+                        "{kind:?}: {q:?} vs {on:?}"
+                    );
+                }
+            }
+        }
     }
 
     /// A linear-fiber law in the rheometer: the small-strain stresses are the linear moduli of
