@@ -498,8 +498,9 @@ mod tests {
             let c = curve(&p, &format!("{}, y held", eta_label(eta)));
             let &(x, nu) = c.points.last().unwrap();
             assert!(x < xc && xc - x < 1e-4 * xc, "eta {eta}: {x} vs {xc}");
-            // nu = (1 - lx)/(lz - 1) -> 1/(lz_c - 1) as lx -> 0 (linearly in lz_c - lz).
-            assert!((nu / nu_c - 1.0).abs() < 1e-3, "eta {eta}: {nu} vs {nu_c}");
+            // nu = (1 - lx)/(lz - 1) -> 1/(lz_c - 1) from below as lx -> 0 (linearly in
+            // lz_c - lz; at the last point, 4e-5 X_c before the collapse, lx is 1e-3 or less).
+            assert!(nu < nu_c && nu / nu_c > 0.995, "eta {eta}: {nu} vs {nu_c}");
         }
         assert!((marks[0].0 - 0.9097018094587623).abs() < 1e-12);
     }
