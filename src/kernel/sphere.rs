@@ -84,6 +84,55 @@ pub struct SphereAverages<D> {
     pub fb: D,
 }
 
+/// The distance `eps* - e` of a fiber's strain to the lock, for one inner integral, without
+/// cancellation: with `l_max` the largest principal stretch and `g0 = eps* - e_max` (exact for a
+/// strain given as a double near `eps*`, by Sterbenz), `eps* - e = g0 + (l_max^2 - |m|^2)/(l_max
+/// + |m|)` and `l_max^2 - |m|^2 = da c^2 + dt (1 - c^2)` with `da = E_max - E_a >= 0`,
+/// `dt = E_max - E_t >= 0` formed from the strains, `(e_max - e_i)(2 + e_max + e_i)`. Formed as
+/// `eps* - e` instead, or from `E_a/(l_a + 1)`, it carries the rounding of the strain, `~1e-17`,
+/// which the pole `T ~ 1/gap^2` turns into a relative error `~1e-17/gap` (`3e-10` at
+/// `X = 1 - 1e-7`).
+#[derive(Debug, Clone, Copy)]
+struct Gap<D> {
+    g0: D,
+    lmax: D,
+    da: D,
+    dt: D,
+}
+
+/// `(g0, l_max, [E_max - E_i])` of [`Gap`] for the principal strains `e` and stretches `l`, for
+/// a law with a lock.
+fn lock_gap<L: FiberLaw, D: Number, const N: usize>(
+    law: &L,
+    e: &[D; N],
+    l: &[D; N],
+) -> Option<(D, D, [D; N])> {
+    let es = law.lock_strain()?;
+    let m = (0..N)
+        .max_by(|&i, &j| e[i].re().total_cmp(&e[j].re()))
+        .unwrap_or(0);
+    let d = std::array::from_fn(|i| (e[m] - e[i]) * (e[m] + e[i] + 2.0));
+    Some((-e[m] + es, l[m], d))
+}
+
+/// The [`Gap`] of the inner integral about `axis` at the meridian with `cos^2 phi = c2`,
+/// `sin^2 phi = s2` (transverse axes `b`, `c`).
+fn gap_at<D: Number>(
+    lg: &Option<(D, D, [D; 3])>,
+    axis: usize,
+    b: usize,
+    c: usize,
+    c2: D,
+    s2: D,
+) -> Option<Gap<D>> {
+    lg.map(|(g0, lmax, d)| Gap {
+        g0,
+        lmax,
+        da: d[axis],
+        dt: d[b] * c2 + d[c] * s2,
+    })
+}
+
 /// The inner (axisymmetric) integrals over `c` in `[0, 1]`: `[W, J_a, J_t, fb]` with
 /// `J_a = int T c^2/|m|^p`, `J_t = int T (1 - c^2)/|m|^p`.
 ///
@@ -109,6 +158,7 @@ fn inner_with<L: FiberLaw, D: Number>(
     lt2: D,
     with_energy: bool,
     minus_buckled: Option<f64>,
+    lock: Option<Gap<D>>,
 ) -> Result<[D; 4], FiberError> {
     let (a, t) = (ea_big.re(), et_big.re());
     let diff = ea_big - et_big;
@@ -148,17 +198,12 @@ fn inner_with<L: FiberLaw, D: Number>(
     breaks.push(D::one());
     let unit = matches!(kernel, Kernel::Unit);
     let deep = la2.re().min(lt2.re()) < 0.25;
-    let (la, lt) = (la2.sqrt(), lt2.sqrt());
-    // The distance to the lock, without cancellation: at the end of largest strain it is
-    // eps* - e_end, and away from it grows by (l_end^2 - |m|^2)/(l_end + |m|).
-    let axis_top = a >= t;
-    let gap_end = law.lock_strain().map(|es| {
-        if axis_top {
-            -(ea_big / (la + 1.0)) + es
-        } else {
-            -(et_big / (lt + 1.0)) + es
-        }
-    });
+    // The distance to the lock, without cancellation ([`Gap`]).
+    let lock = if law.lock_strain().is_some() {
+        lock
+    } else {
+        None
+    };
     // The integrand at c, given also 1 - c (exact near c = 1, where it is the variable).
     // Next to the crossover |m|^2 - 1 = (E_a - E_t)(c - c0)(c + c0), exact relative to the
     // distance from the cone (formed as E_t + (E_a - E_t) c^2 it carries an absolute rounding of
@@ -189,13 +234,7 @@ fn inner_with<L: FiberLaw, D: Number>(
             (mm, m, g / (m + 1.0))
         };
         let taut = if taut_low { c.re() < c0r } else { c.re() > c0r };
-        let gap = gap_end.map(|g0| {
-            if axis_top {
-                g0 + diff * s2 / (la + m)
-            } else {
-                g0 - diff * c2 / (lt + m)
-            }
-        });
+        let gap = lock.map(|g| g.g0 + (g.da * c2 + g.dt * s2) / (g.lmax + m));
         let (tension, energy) = match (taut, with_energy, minus_buckled) {
             (false, _, Some(_)) => return [D::zero(); 3],
             (true, true, Some(eta)) => (
@@ -605,14 +644,33 @@ fn axisymmetric_inner<L: FiberLaw, D: Number>(
     with_energy: bool,
 ) -> Result<[D; 4], FiberError> {
     validate(law, &[ea, et, et])?;
-    let (la, lt) = (ea + 1.0, et + 1.0);
-    axisymmetric_split(
-        law,
-        kernel,
-        [ea * (ea + 2.0), et * (et + 2.0)],
-        [la, lt],
-        with_energy,
-    )
+    axisymmetric_split(law, kernel, [ea, et], [ea + 1.0, et + 1.0], with_energy)
+}
+
+/// The stress averages `[I_axis, I_trans, fb]` of an axisymmetric deformation given both its
+/// strains `e = [e_a, e_t]` and its stretches `l = [l_a, l_t]`, each as precise as the caller
+/// has them (`e_a` exact near the lock, `l_t` below `1.1e-16`, where `e_t` rounds to `-1`): the
+/// uniaxial solver's residual at any lateral stretch.
+///
+/// # Errors
+/// As [`axisymmetric`].
+pub fn axisymmetric_stress_both<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    e: [D; 2],
+    l: [D; 2],
+) -> Result<[D; 3], FiberError> {
+    validate_both(law, &[e[0], e[1], e[1]], &[l[0], l[1], l[1]])?;
+    let lmin = l[0].re().min(l[1].re());
+    if matches!(kernel, Kernel::Unit) && lmin < UNIT_MIN_AXI_STRETCH {
+        return Err(FiberError::OutOfRange {
+            name: "stretch",
+            range: "unit kernel: smallest principal stretch >= 1e-12 with the other two equal; its averages diverge as it vanishes",
+            value: lmin,
+        });
+    }
+    let [_, ja, jt, fb] = axisymmetric_split(law, kernel, e, l, false)?;
+    Ok([ja, jt * 0.5, fb])
 }
 
 /// `[W, J_a, J_t, fb]` of the axisymmetric `E = [E_a, E_t]`, `l = [l_a, l_t]`: with a squared
@@ -624,10 +682,17 @@ fn axisymmetric_inner<L: FiberLaw, D: Number>(
 fn axisymmetric_split<L: FiberLaw, D: Number>(
     law: &L,
     kernel: Kernel,
-    big: [D; 2],
+    e: [D; 2],
     l: [D; 2],
     with_energy: bool,
 ) -> Result<[D; 4], FiberError> {
+    let big = [e[0] * (e[0] + 2.0), e[1] * (e[1] + 2.0)];
+    let gap = lock_gap(law, &e, &l).map(|(g0, lmax, d)| Gap {
+        g0,
+        lmax,
+        da: d[0],
+        dt: d[1],
+    });
     let (la2, lt2) = (l[0] * l[0], l[1] * l[1]);
     let (a2, t2) = (la2.re(), lt2.re());
     let split = match (kernel, law.buckled_linear_stiffness()) {
@@ -635,7 +700,17 @@ fn axisymmetric_split<L: FiberLaw, D: Number>(
         _ => None,
     }
     .filter(|_| a2.min(t2) < 0.25 && (a2 - t2).abs() > 0.1 * a2.max(t2));
-    let mut r = inner_with(law, kernel, big[0], big[1], la2, lt2, with_energy, split)?;
+    let mut r = inner_with(
+        law,
+        kernel,
+        big[0],
+        big[1],
+        la2,
+        lt2,
+        with_energy,
+        split,
+        gap,
+    )?;
     if let Some(eta) = split {
         let [wb, ia, it] = buckled_axisymmetric(eta, l[0], l[1]);
         r[0] += wb;
@@ -658,13 +733,8 @@ pub fn principal<L: FiberLaw, D: Number>(
     e: [D; 3],
 ) -> Result<SphereAverages<D>, FiberError> {
     validate(law, &e)?;
-    let big: [D; 3] = [
-        e[0] * (e[0] + 2.0),
-        e[1] * (e[1] + 2.0),
-        e[2] * (e[2] + 2.0),
-    ];
     let l: [D; 3] = std::array::from_fn(|i| e[i] + 1.0);
-    principal_core(law, kernel, big, l)
+    principal_core(law, kernel, e, l)
 }
 
 /// [`principal`] given the principal stretches `l` themselves instead of the strains: a stretch
@@ -687,8 +757,36 @@ pub fn principal_stretches<L: FiberLaw, D: Number>(
     l: [D; 3],
 ) -> Result<SphereAverages<D>, FiberError> {
     validate_stretches(law, &l)?;
-    let big: [D; 3] = std::array::from_fn(|i| (l[i] - 1.0) * (l[i] + 1.0));
-    principal_core(law, kernel, big, l)
+    let e: [D; 3] = std::array::from_fn(|i| l[i] - 1.0);
+    principal_core(law, kernel, e, l)
+}
+
+/// [`principal`] given both the principal strains `e` and the stretches `l`, each as precise as
+/// the caller has them: a strain near the lock exact (the gap `eps* - e` is then exact), a
+/// stretch below `1.1e-16` (whose strain rounds to `-1`) itself. The stretch-thinning solver's
+/// kernel at any lateral stretch.
+///
+/// # Errors
+/// As [`principal`].
+pub fn principal_both<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    e: [D; 3],
+    l: [D; 3],
+) -> Result<SphereAverages<D>, FiberError> {
+    validate_both(law, &e, &l)?;
+    principal_core(law, kernel, e, l)
+}
+
+/// [`validate_stretches`], with the lock checked on the strains `e` (exact where given).
+fn validate_both<L: FiberLaw, D: Number>(
+    law: &L,
+    e: &[D; 3],
+    l: &[D; 3],
+) -> Result<(), FiberError> {
+    validate_stretches(law, l)?;
+    let ec: [D; 3] = std::array::from_fn(|i| if l[i].re() > 0.5 { e[i] } else { D::from(-0.5) });
+    validate(law, &ec)
 }
 
 /// Smallest principal stretch the unit kernel answers outside the axisymmetric case (and
@@ -698,13 +796,16 @@ pub const UNIT_MIN_STRETCH: f64 = 1e-4;
 /// Smallest transverse stretch of the axisymmetric unit kernel (the uniaxial solver's range).
 pub const UNIT_MIN_AXI_STRETCH: f64 = 1e-12;
 
-/// [`principal`] on `E_i = l_i^2 - 1` and the stretches `l_i` (validated).
+/// [`principal`] on the strains `e_i` and the stretches `l_i` (validated; `E_i = l_i^2 - 1` is
+/// formed as `e_i (e_i + 2)`).
 fn principal_core<L: FiberLaw, D: Number>(
     law: &L,
     kernel: Kernel,
-    big: [D; 3],
+    e: [D; 3],
     l: [D; 3],
 ) -> Result<SphereAverages<D>, FiberError> {
+    let big: [D; 3] = std::array::from_fn(|i| e[i] * (e[i] + 2.0));
+    let lg = lock_gap(law, &e, &l);
     let sq: [D; 3] = std::array::from_fn(|i| l[i] * l[i]);
     let r = [big[0].re(), big[1].re(), big[2].re()];
     // The axis: the odd one of an equal pair, else the one whose sign differs from the others.
@@ -773,7 +874,7 @@ fn principal_core<L: FiberLaw, D: Number>(
     let smin = lmin * lmin;
     if axisymmetric {
         let [w, ja, jt, fb] =
-            axisymmetric_split(law, kernel, [big[axis], big[b]], [l[axis], l[b]], true)?;
+            axisymmetric_split(law, kernel, [e[axis], e[b]], [l[axis], l[b]], true)?;
         let mut out = SphereAverages {
             energy: w,
             i: [D::zero(); 3],
@@ -793,9 +894,9 @@ fn principal_core<L: FiberLaw, D: Number>(
             } else {
                 ((z + 2) % 3, (z + 1) % 3)
             };
-            zero_strain_split(law, kernel, big, sq, p, z, n, eta)?
+            zero_strain_split(law, kernel, big, sq, p, z, n, eta, lg)?
         }
-        _ => principal_outer(law, kernel, big, sq, axis, b, c, split)?,
+        _ => principal_outer(law, kernel, big, sq, axis, b, c, split, lg)?,
     };
     if let Some(eta) = split {
         let [wb, i0, i1, i2] = buckled_sphere(eta, sq);
@@ -820,10 +921,11 @@ fn principal_outer<L: FiberLaw, D: Number>(
     b: usize,
     c: usize,
     split: Option<f64>,
+    lg: Option<(D, D, [D; 3])>,
 ) -> Result<SphereAverages<D>, FiberError> {
     let r = [big[0].re(), big[1].re(), big[2].re()];
-    let inner = |law: &L, kernel: Kernel, ea: D, et: D, la2: D, lt2: D| {
-        inner_with(law, kernel, ea, et, la2, lt2, true, split)
+    let inner = |law: &L, kernel: Kernel, ea: D, et: D, la2: D, lt2: D, g: Option<Gap<D>>| {
+        inner_with(law, kernel, ea, et, la2, lt2, true, split, g)
     };
     let mut out = SphereAverages {
         energy: D::zero(),
@@ -831,7 +933,7 @@ fn principal_outer<L: FiberLaw, D: Number>(
         fb: D::zero(),
     };
     if r[axis] == 0.0 && r[b] * r[c] < 0.0 {
-        return zero_strain_outer(law, kernel, big, sq, axis, b, c, out, split);
+        return zero_strain_outer(law, kernel, big, sq, axis, b, c, out, split, lg);
     }
     // Outer trapezoidal average over phi in [0, pi/2], nodes phi_j = j (pi/2)/n.
     let node = |phi: f64| -> Result<[D; 5], FiberError> {
@@ -839,7 +941,8 @@ fn principal_outer<L: FiberLaw, D: Number>(
         let (c2, s2) = (co * co, s * s);
         let et = big[b] * c2 + big[c] * s2;
         let lt2 = sq[b] * c2 + sq[c] * s2;
-        let [w, ja, jt, fb] = inner(law, kernel, big[axis], et, sq[axis], lt2)?;
+        let g = gap_at(&lg, axis, b, c, D::from(c2), D::from(s2));
+        let [w, ja, jt, fb] = inner(law, kernel, big[axis], et, sq[axis], lt2, g)?;
         Ok([w, ja, jt * c2, jt * s2, fb])
     };
     let add = |acc: &mut [D; 5], v: [D; 5], wt: f64| {
@@ -866,10 +969,49 @@ fn principal_outer<L: FiberLaw, D: Number>(
                 let (c2, s2) = (co * co, s * s);
                 let et = big[b] * c2 + big[c] * s2;
                 let lt2 = sq[b] * c2 + sq[c] * s2;
-                let [w, ja, jt, fb] = inner(law, kernel, big[axis], et, sq[axis], lt2)?;
+                let g = gap_at(&lg, axis, b, c, c2, s2);
+                let [w, ja, jt, fb] = inner(law, kernel, big[axis], et, sq[axis], lt2, g)?;
                 Ok([w, ja, jt * c2, jt * s2, fb])
             },
         );
+    }
+    // A lock on a transverse axis pinches the strip of the trapezoidal rule (its point tends to
+    // the real phi of that axis): graded Gauss–Legendre panels toward it.
+    if !law.adaptive_quadrature()
+        && let Some(lock) = lock_phi(&lg, axis, b, c)
+        && lock.1 < 0.25
+    {
+        let mut sing = vec![lock];
+        let (eb, ec) = (r[b], r[c]);
+        let mut others = vec![0.0, r[axis]];
+        if split.is_none() || r[axis] < 0.0 {
+            others.push(-1.0);
+        }
+        for es in others {
+            match phi_singularity(eb - es, ec - es) {
+                Some(p) => sing.push(p),
+                None => sing.clear(),
+            }
+            if sing.is_empty() {
+                break;
+            }
+        }
+        if !sing.is_empty() {
+            let mut sum = [D::zero(); 5];
+            for (lo, hi, order) in graded_panels(0.0, std::f64::consts::FRAC_PI_2, &sing, 120) {
+                let (half, mid) = (0.5 * (hi - lo), 0.5 * (hi + lo));
+                for &(x, wt) in gauss_legendre(order) {
+                    add(&mut sum, node(mid + half * x)?, half * wt);
+                }
+            }
+            let k = std::f64::consts::FRAC_2_PI;
+            out.energy = sum[0] * k;
+            out.i[axis] = sum[1] * k;
+            out.i[b] = sum[2] * k;
+            out.i[c] = sum[3] * k;
+            out.fb = sum[4] * k;
+            return Ok(out);
+        }
     }
     if !law.adaptive_quadrature()
         && let Some(n) = trapezoid_intervals(
@@ -991,13 +1133,16 @@ fn zero_strain_outer<L: FiberLaw, D: Number>(
     c: usize,
     out: SphereAverages<D>,
     split: Option<f64>,
+    lg: Option<(D, D, [D; 3])>,
 ) -> Result<SphereAverages<D>, FiberError> {
     let node = |phi: D| -> Result<[D; 5], FiberError> {
         let (s, co) = phi.sin_cos();
         let (c2, s2) = (co * co, s * s);
         let et = big[b] * c2 + big[c] * s2;
         let lt2 = sq[b] * c2 + sq[c] * s2;
-        let [w, ja, jt, fb] = inner_with(law, kernel, big[axis], et, sq[axis], lt2, true, split)?;
+        let g = gap_at(&lg, axis, b, c, c2, s2);
+        let [w, ja, jt, fb] =
+            inner_with(law, kernel, big[axis], et, sq[axis], lt2, true, split, g)?;
         Ok([w, ja, jt * c2, jt * s2, fb])
     };
     let phi_at = |es: D| ((-big[c] + es) / (big[b] - big[c])).sqrt().acos();
@@ -1019,17 +1164,22 @@ fn zero_strain_outer<L: FiberLaw, D: Number>(
         0.5 * (big[b].re() - big[c].re()),
     );
     let mut sing = complex_phis(mean, half, -1.0);
-    if let Some(es) = law.lock_strain() {
-        sing.extend(complex_phis(mean, half, es * (2.0 + es)));
+    match lock_phi(&lg, axis, b, c) {
+        Some(p) => sing.push(p),
+        None => {
+            if let Some(es) = law.lock_strain() {
+                sing.extend(complex_phis(mean, half, es * (2.0 + es)));
+            }
+        }
     }
-    let mut orders = Vec::with_capacity(breaks.len());
+    let mut orders: Vec<Option<usize>> = Vec::with_capacity(breaks.len());
     for w in breaks.windows(2) {
         let (lo, hi) = (w[0].re(), w[1].re());
         // A buckled side of the split integrand is zero (and fb = 1): any rule is exact.
         let mid = 0.5 * (lo + hi);
         let (cm, sm) = (mid.cos(), mid.sin());
         if split.is_some() && big[b].re() * cm * cm + big[c].re() * sm * sm <= 0.0 {
-            orders.push(8);
+            orders.push(Some(8));
             continue;
         }
         let rho = sing
@@ -1042,8 +1192,9 @@ fn zero_strain_outer<L: FiberLaw, D: Number>(
             (-FIXED_TOL.ln()) / (2.0 * ELLIPSE_MARGIN * rho.ln())
         };
         match GL_ORDERS.iter().copied().find(|&m| m as f64 >= need) {
-            Some(m) => orders.push(m.max(12)),
-            None => return outer_adaptive(&breaks, out, axis, b, c, node),
+            Some(m) => orders.push(Some(m.max(12))),
+            // A lock pinching the strip: graded panels on this side.
+            None => orders.push(None),
         }
     }
     let mut sum = [D::zero(); 5];
@@ -1051,12 +1202,28 @@ fn zero_strain_outer<L: FiberLaw, D: Number>(
         if w[1].re() <= w[0].re() {
             continue;
         }
-        let half = (w[1] - w[0]) * 0.5;
-        let mid = (w[1] + w[0]) * 0.5;
-        for &(x, wt) in gauss_legendre(order) {
-            let v = node(mid + half * x)?;
-            for k in 0..5 {
-                sum[k] += v[k] * half * wt;
+        let mut rule = |lo: D, hi: D, order: usize| -> Result<(), FiberError> {
+            let half = (hi - lo) * 0.5;
+            let mid = (hi + lo) * 0.5;
+            for &(x, wt) in gauss_legendre(order) {
+                let v = node(mid + half * x)?;
+                for k in 0..5 {
+                    sum[k] += v[k] * half * wt;
+                }
+            }
+            Ok(())
+        };
+        match order {
+            Some(order) => rule(w[0], w[1], order)?,
+            None => {
+                // Panel ends are real; the dual parts of the side's ends (the kink phi0) enter
+                // through the outermost panels' ends.
+                let panels = graded_panels(w[0].re(), w[1].re(), &sing, 120);
+                for (lo, hi, order) in panels {
+                    let lo_d = if lo == w[0].re() { w[0] } else { D::from(lo) };
+                    let hi_d = if hi == w[1].re() { w[1] } else { D::from(hi) };
+                    rule(lo_d, hi_d, order)?;
+                }
             }
         }
     }
@@ -1090,6 +1257,7 @@ fn zero_strain_split<L: FiberLaw, D: Number>(
     b: usize,
     c: usize,
     eta: f64,
+    lg: Option<(D, D, [D; 3])>,
 ) -> Result<SphereAverages<D>, FiberError> {
     let ec = big[c].re();
     let mut sing: Vec<(f64, f64)> = Vec::with_capacity(2);
@@ -1105,38 +1273,10 @@ fn zero_strain_split<L: FiberLaw, D: Number>(
             sing.push((std::f64::consts::FRAC_PI_2, q.sqrt().acosh()));
         } else {
             // A real singularity inside: not this configuration.
-            return principal_outer(law, kernel, big, sq, axis, b, c, Some(eta));
+            return principal_outer(law, kernel, big, sq, axis, b, c, Some(eta), lg);
         }
     }
-    let need = |lo: f64, hi: f64| {
-        let rho = sing
-            .iter()
-            .map(|&(x, y)| bernstein_rho(lo, hi, x, y))
-            .fold(f64::INFINITY, f64::min);
-        if rho.is_infinite() {
-            0.0
-        } else {
-            (-FIXED_TOL.ln()) / (2.0 * ELLIPSE_MARGIN * rho.ln())
-        }
-    };
-    let mut panels = vec![(0.0, std::f64::consts::FRAC_PI_2)];
-    let mut done: Vec<(f64, f64, usize)> = Vec::new();
-    while let Some((lo, hi)) = panels.pop() {
-        let n = need(lo, hi);
-        if n <= 32.0 || done.len() + panels.len() > 60 {
-            let m = GL_ORDERS
-                .iter()
-                .copied()
-                .find(|&m| m as f64 >= n)
-                .unwrap_or(64)
-                .max(12);
-            done.push((lo, hi, m));
-        } else {
-            let mid = 0.5 * (lo + hi);
-            panels.push((lo, mid));
-            panels.push((mid, hi));
-        }
-    }
+    let done = graded_panels(0.0, std::f64::consts::FRAC_PI_2, &sing, 60);
     let mut sum = [D::zero(); 5];
     for (lo, hi, order) in done {
         let (half, mid) = (0.5 * (hi - lo), 0.5 * (hi + lo));
@@ -1147,8 +1287,18 @@ fn zero_strain_split<L: FiberLaw, D: Number>(
             // E_t = E_b cos^2 + E_c sin^2 with E_b = 0 (kept for its dual part).
             let et = big[b] * c2 + big[c] * s2;
             let lt2 = sq[b] * c2 + sq[c] * s2;
-            let [w, ja, jt, fb] =
-                inner_with(law, kernel, big[axis], et, sq[axis], lt2, true, Some(eta))?;
+            let g = gap_at(&lg, axis, b, c, D::from(c2), D::from(s2));
+            let [w, ja, jt, fb] = inner_with(
+                law,
+                kernel,
+                big[axis],
+                et,
+                sq[axis],
+                lt2,
+                true,
+                Some(eta),
+                g,
+            )?;
             let v = [w, ja, jt * c2, jt * s2, fb];
             for k in 0..5 {
                 sum[k] += v[k] * (half * wt);
@@ -1165,6 +1315,86 @@ fn zero_strain_split<L: FiberLaw, D: Number>(
     out.i[b] = sum[2] * k;
     out.i[c] = sum[3] * k;
     Ok(out)
+}
+
+/// Gauss–Legendre panels `(lo, hi, order)` on `[lo, hi]` for an integrand analytic except at the
+/// complex points `sing` (`(re, im)`): a panel takes the smallest order with
+/// `(rho^0.9)^(-2n) <= 1e-15` (`rho` the Bernstein ellipse of its nearest singularity, as
+/// [`fixed_orders`]) when that is at most 32, and is halved otherwise; at most `max_panels`
+/// (the last ones then take 64 nodes). A singularity close to the real axis (a lock pinching the
+/// strip) is thus approached by panels halving geometrically toward it, each of a fixed order.
+fn graded_panels(
+    lo: f64,
+    hi: f64,
+    sing: &[(f64, f64)],
+    max_panels: usize,
+) -> Vec<(f64, f64, usize)> {
+    let need = |lo: f64, hi: f64| {
+        let rho = sing
+            .iter()
+            .map(|&(x, y)| bernstein_rho(lo, hi, x, y))
+            .fold(f64::INFINITY, f64::min);
+        if rho.is_infinite() {
+            0.0
+        } else {
+            (-FIXED_TOL.ln()) / (2.0 * ELLIPSE_MARGIN * rho.ln())
+        }
+    };
+    let mut panels = vec![(lo, hi)];
+    let mut done: Vec<(f64, f64, usize)> = Vec::new();
+    while let Some((lo, hi)) = panels.pop() {
+        let n = need(lo, hi);
+        if n <= 32.0 || done.len() + panels.len() > max_panels {
+            let m = GL_ORDERS
+                .iter()
+                .copied()
+                .find(|&m| m as f64 >= n)
+                .unwrap_or(64)
+                .max(12);
+            done.push((lo, hi, m));
+        } else {
+            let mid = 0.5 * (lo + hi);
+            panels.push((lo, mid));
+            panels.push((mid, hi));
+        }
+    }
+    done
+}
+
+/// The complex `phi` (as `(re, im)`, nearest `[0, pi/2]`) where
+/// `E_t(phi) = E_b cos^2 phi + E_c sin^2 phi` takes a value `E_s`, given `db = E_b - E_s` and
+/// `dc = E_c - E_s` (formed by the caller without cancellation: at a lock `E* - E_max` is
+/// `g0 (2 l_max + g0)` from the exact gap). `sin^2 phi = db/(db - dc)`; `None` when `E_s` lies
+/// between `E_b` and `E_c` (a real point).
+fn phi_singularity(db: f64, dc: f64) -> Option<(f64, f64)> {
+    let prod = db * dc;
+    if prod.is_nan() || prod <= 0.0 {
+        return None;
+    }
+    let q = db / (db - dc);
+    if q < 0.0 {
+        Some((0.0, (db / (dc - db)).sqrt().asinh()))
+    } else {
+        Some((std::f64::consts::FRAC_PI_2, (dc / (db - dc)).sqrt().asinh()))
+    }
+}
+
+/// The lock's point in `phi` for the inner integrals about `axis` (the transverse strain
+/// `E_t(phi)` reaching `E*`), from the exact gap `lg`, or `None` without a lock or when the
+/// largest stretch is the axis (the lock is then at `c = 1` for every `phi`).
+fn lock_phi<D: Number>(
+    lg: &Option<(D, D, [D; 3])>,
+    axis: usize,
+    b: usize,
+    c: usize,
+) -> Option<(f64, f64)> {
+    let (g0, lmax, d) = lg.as_ref()?;
+    if d[axis].re() == 0.0 {
+        return None;
+    }
+    let (g0, lmax) = (g0.re(), lmax.re());
+    let star = g0 * (2.0 * lmax + g0); // E* - E_max
+    phi_singularity(-(star + d[b].re()), -(star + d[c].re()))
 }
 
 /// The outer average over `phi` by adaptive panels between `breaks`.

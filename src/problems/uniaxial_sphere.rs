@@ -19,7 +19,7 @@
 use crate::Number;
 use crate::error::FiberError;
 use crate::kernel::Kernel;
-use crate::kernel::sphere::{SphereAverages, axisymmetric_stress, principal, principal_stretches};
+use crate::kernel::sphere::{SphereAverages, axisymmetric_stress_both, principal_both};
 use crate::law::FiberLaw;
 use crate::numeric::adaptive;
 use crate::numeric::quadrature::carlson_rd;
@@ -27,12 +27,22 @@ use crate::numeric::roots::{Ad, GenericResidual, Tolerance, newton_in_bracket};
 use crate::problems::uniaxial::{Stretch, UniaxialPoint, resolve};
 use num_dual::{Dual64, DualNum};
 
-/// Smallest `ln lx` searched (`lx = 1e-12`): below it the layer at the transverse plane is
-/// thinner than the sphere kernel's panels resolve in `c`.
-const LN_LX_MIN: f64 = -27.631021115928547;
-/// Smallest `ln lx` of stretch thinning (`lx = 1e-300`): its kernel takes the stretch itself
-/// ([`principal_stretches`]), and below the collapse stretch the root exists.
-const LN_LX_MIN_HELD: f64 = -690.7755278982137;
+/// Smallest `ln lx` searched (`lx = 1e-300`), free and held: the kernel takes the lateral
+/// stretch itself ([`principal_both`], [`axisymmetric_stress_both`]; its strain `lx - 1`
+/// rounds to `-1` below `1.1e-16`), and the virial kernel's closed-form buckled branch keeps the
+/// layer at the transverse plane exact. Below `1e-300` the squares underflow.
+const LN_LX_MIN: f64 = -690.7755278982137;
+
+/// The axisymmetric stress averages of `F = diag(1 + e1, exp(x), exp(x))` from the exact axial
+/// strain (its gap to the lock exact) and the lateral stretch itself.
+fn lateral_averages<L: FiberLaw, D: Number>(
+    law: &L,
+    kernel: Kernel,
+    e1: D,
+    x: D,
+) -> Result<[D; 3], FiberError> {
+    axisymmetric_stress_both(law, kernel, [e1, x.exp_m1()], [e1 + 1.0, x.exp()])
+}
 
 struct Lateral<'a, L> {
     law: &'a L,
@@ -42,7 +52,7 @@ struct Lateral<'a, L> {
 
 impl<L: FiberLaw> GenericResidual for Lateral<'_, L> {
     fn residual<D: Number>(&self, x: D) -> Result<D, FiberError> {
-        Ok(axisymmetric_stress(self.law, self.kernel, D::from(self.e1), x.exp_m1())?[1])
+        Ok(lateral_averages(self.law, self.kernel, D::from(self.e1), x)?[1])
     }
 }
 
@@ -80,8 +90,9 @@ pub fn order_s3(lz: f64, lx: f64) -> f64 {
 ///
 /// # Errors
 /// As [`crate::problems::uniaxial::solve_uniaxial`] for the stretch;
-/// [`FiberError::NoConvergence`] when no lateral stretch above `1e-12` balances the transverse
-/// stress (close to the lock of a stiffening law, where `lx` collapses); the kernel's errors.
+/// [`FiberError::NoConvergence`] when no lateral stretch above `1e-300` balances the transverse
+/// stress (astronomically close to the lock of a stiffening law, where `lx ~ delta^gamma`
+/// collapses, MODEL.md §11); the kernel's errors.
 pub fn solve_uniaxial_sphere<L: FiberLaw>(
     law: &L,
     kernel: Kernel,
@@ -99,7 +110,7 @@ pub fn solve_uniaxial_sphere<L: FiberLaw>(
             return Err(FiberError::NoConvergence {
                 solver: "3D uniaxial lateral stretch",
                 reason: format!(
-                    "no lateral stretch above 1e-12 balances the transverse stress at lz = {}",
+                    "no lateral stretch above 1e-300 balances the transverse stress at lz = {} (below it the squared stretch underflows)",
                     1.0 + e1
                 ),
             });
@@ -134,7 +145,7 @@ fn assemble<L: FiberLaw>(
     let et = x.exp_m1();
     // Partials of I_t and of Sigma_zz = (lz/lx^2) I_a in e1 and in x, by dual numbers.
     let sigma = |e: Dual64, xx: Dual64| -> Result<(Dual64, Dual64), FiberError> {
-        let r = axisymmetric_stress(law, kernel, e, xx.exp_m1())?;
+        let r = lateral_averages(law, kernel, e, xx)?;
         Ok((r[1], (e + 1.0) * (xx * -2.0).exp() * r[0]))
     };
     let (it_e, sz_e) = sigma(Dual64::from(e1).derivative(), Dual64::from(x))?;
@@ -142,7 +153,7 @@ fn assemble<L: FiberLaw>(
     let dx_de = -it_e.eps / it_x.eps;
     let s_zz = sz_e.re;
     let tangent = sz_e.eps + sz_x.eps * dx_de;
-    let fb = axisymmetric_stress(law, kernel, e1, et)?[2];
+    let fb = lateral_averages(law, kernel, e1, x)?[2];
     let ln_k = e1.ln_1p() - x;
     let ln_rho = -e1.ln_1p() - 2.0 * x;
     let ln = |v: f64| if v > 0.0 { v.ln() } else { f64::NAN };
@@ -221,20 +232,21 @@ struct HeldResidual<'a, L> {
     e1: f64,
 }
 
-/// The sphere averages of `F = diag(1 + e1, 1, exp(x))`: by the strains while `lx = exp(x)` is
-/// near one (they keep its digits there), by the stretches below `lx = 0.5` (a stretch under
-/// `1.1e-16` has no strain form: `lx - 1` rounds to `-1`).
+/// The sphere averages of `F = diag(1 + e1, 1, exp(x))` from both the strains (the axial one
+/// exact, so its gap to the lock is) and the stretches (a stretch under `1.1e-16` has no strain
+/// form: `lx - 1` rounds to `-1`).
 fn held_averages<L: FiberLaw, D: Number>(
     law: &L,
     kernel: Kernel,
     e1: D,
     x: D,
 ) -> Result<SphereAverages<D>, FiberError> {
-    if x.re() > -std::f64::consts::LN_2 {
-        principal(law, kernel, [e1, D::zero(), x.exp_m1()])
-    } else {
-        principal_stretches(law, kernel, [e1 + 1.0, D::one(), x.exp()])
-    }
+    principal_both(
+        law,
+        kernel,
+        [e1, D::zero(), x.exp_m1()],
+        [e1 + 1.0, D::one(), x.exp()],
+    )
 }
 
 impl<L: FiberLaw> GenericResidual for HeldResidual<'_, L> {
@@ -288,30 +300,26 @@ fn collapsed_sign<L: FiberLaw>(law: &L, e1: f64) -> Result<f64, FiberError> {
     Err(last.expect("three attempts"))
 }
 
-/// Whether the axial strain `e1` is at or beyond the collapse (`I_x(lz, 0+) >= 0`). The average
-/// grows with `lz` ([`held_collapse`]), so past `X = 0.999` of a lock it is decided at
-/// `X = 0.999` when that is already beyond the collapse: closer to the lock the peak of the
-/// tension is narrower than any quadrature of the doubles resolves (its gap `eps* - e` carries
-/// the rounding of `e`).
+/// Whether the axial strain `e1` is at or beyond the collapse (`I_x(lz, 0+) >= 0`), decided at
+/// `e1` itself: with the gap to the lock formed exactly ([`ix_collapsed_to`]) the average is
+/// resolved up to the last double below the lock.
 fn beyond_collapse<L: FiberLaw>(law: &L, e1: f64) -> Result<bool, FiberError> {
-    if let Some(es) = law.lock_strain() {
-        let probe = es * (1.0 - 1e-3);
-        if e1 > probe {
-            if collapsed_sign(law, probe)? >= 0.0 {
-                return Ok(true);
-            }
-            // Undecided this close to the lock: the solve itself finds the root or says why not.
-            return match collapsed_sign(law, e1) {
-                Ok(v) => Ok(v >= 0.0),
-                Err(FiberError::NoConvergence { .. }) => Ok(false),
-                Err(e) => Err(e),
-            };
-        }
-    }
     Ok(collapsed_sign(law, e1)? >= 0.0)
 }
 
 /// [`ix_collapsed`] with the outer panel test at `outer_rtol`.
+///
+/// Integrated in `p = pi/2 - phi` and `t' = pi/2 - t` (so `sin phi = cos p`,
+/// `L^2 = 1 + (lz^2 - 1) cos^2 p`, `sin t = cos t'`): near a lock the tension's double pole sits
+/// just beyond the corner `(p, t') = (0, 0)` (the direction of `z`), where both variables keep
+/// their relative precision, and the gap to the lock is formed from its non-negative parts,
+/// `eps* - e = (eps* - e1) + (lz - L) + L (1 - cos t')` with
+/// `lz - L = (lz^2 - 1) sin^2 p/(lz + L)` and `1 - cos t' = 2 sin^2(t'/2)`: exact relative to
+/// itself, since `eps* - e1` is exact for a double `e1` near `eps*`. (Formed as `eps* - e` it
+/// carried the rounding of `e`, `~1e-17`, which at a gap of `1e-6` the pole's `1/gap^2` turned
+/// into noise that no panel test passes: the Newton of [`held_collapse`] failed there.) The
+/// peak of width `sqrt(eps* - e1)` at the corner is resolved by the panels' geometric refinement
+/// toward both ends.
 fn ix_collapsed_to<L: FiberLaw, D: Number>(
     law: &L,
     e1: D,
@@ -323,35 +331,41 @@ fn ix_collapsed_to<L: FiberLaw, D: Number>(
     let inner_rtol = 1e-2 * outer_rtol;
     use std::f64::consts::FRAC_PI_2;
     let big = e1 * (e1 + 2.0); // lz^2 - 1
+    let lz = e1 + 1.0;
     let kink = law.taut_kink();
-    let lock = law.lock_strain();
+    let lock_gap = law.lock_strain().map(|es| -e1 + es);
     let mut failure: Option<FiberError> = None;
-    let mut outer = |phi: D| -> [D; 1] {
-        let sp = phi.sin();
-        let l = (big * sp * sp + 1.0).sqrt();
+    let mut outer = |p: D| -> [D; 1] {
+        let (sp, cp) = p.sin_cos();
+        let l = (big * cp * cp + 1.0).sqrt();
+        // The crossover cos t' = 1/L: taut for t' below it.
         let tc = if l.re() > 1.0 {
-            l.recip().asin()
+            l.recip().acos()
         } else {
-            D::from(FRAC_PI_2)
+            D::zero()
         };
         let mut breaks = vec![D::zero(), tc];
         if let Some(ks) = kink {
             let r = l.recip() * (1.0 + ks);
             if r.re() < 1.0 {
-                breaks.push(r.asin());
+                breaks.push(r.acos());
             }
         }
         breaks.push(D::from(FRAC_PI_2));
+        breaks.sort_by(|x, y| x.re().total_cmp(&y.re()));
         let tc_re = tc.re();
+        let gap_axis = lock_gap.map(|g| g + big * sp * sp / (lz + l));
         let v = adaptive::integrate(&breaks, inner_rtol, &mut |t: D| {
-            let e = l * t.sin() - 1.0;
-            let c = t.cos();
-            let tension = if t.re() < tc_re {
+            let (st, ct) = t.sin_cos();
+            let e = l * ct - 1.0;
+            let tension = if t.re() >= tc_re {
                 e * law.buckled_ratio(e)
             } else {
-                e * law.taut_ratio(e, lock.map(|es| -e + es))
+                let h = (t * 0.5).sin();
+                let gap = gap_axis.map(|g| g + l * h * h * 2.0);
+                e * law.taut_ratio(e, gap)
             };
-            [tension * c * c]
+            [tension * st * st]
         });
         match v {
             Ok([v]) => [v / l],
@@ -363,10 +377,11 @@ fn ix_collapsed_to<L: FiberLaw, D: Number>(
     };
     let mut breaks = vec![D::zero()];
     if let Some(ks) = kink {
-        // The meridian phi at which the largest strain L - 1 reaches the kink.
-        let s2 = (D::from(ks) * (ks + 2.0)) / big;
-        if s2.re() > 0.0 && s2.re() < 1.0 {
-            breaks.push(s2.sqrt().asin());
+        // The meridian at which the largest strain L - 1 reaches the kink:
+        // cos^2 p = ks (ks + 2)/(lz^2 - 1).
+        let c2 = (D::from(ks) * (ks + 2.0)) / big;
+        if c2.re() > 0.0 && c2.re() < 1.0 {
+            breaks.push(c2.sqrt().acos());
         }
     }
     breaks.push(D::from(FRAC_PI_2));
@@ -410,10 +425,12 @@ pub struct HeldCollapse {
 /// For linear fibers `I_x(lz, 0) = 1/3 - pi/(4 AGM(1, lz))`, so `AGM(1, lz_c) = 3 pi/4`,
 /// `lz_c = 4.3088...`. With the unit kernel the limit is `-inf` (the buckled fibers near the
 /// `x` axis give `int ds/s`): there is no collapse, and this returns `None`. It also returns
-/// `None` when the limit is still negative at `X = 1 - 1e-6` of a lock (the divergence at the
-/// lock is only logarithmic, so for a stiff buckled branch, `eta` near 1, the collapse lies
-/// closer to the lock than a double resolves, or not at all in practice); held stretch then
-/// has an equilibrium up to the lock.
+/// `None` when the limit is still negative at the largest double strain below a lock (the
+/// divergence at the lock is only logarithmic, so for a stiff buckled branch the collapse may lie
+/// closer to the lock than a double resolves): since the limit increases with `lz`, every
+/// representable stretch below the lock then has an equilibrium. The limit is resolved up to
+/// that last double (the gap to the lock is formed exactly, [`ix_collapsed_to`]); the root is
+/// bracketed between probes at decades of the gap (`1 - X = 1e-1, ..., 1e-16`).
 ///
 /// ```
 /// use fibernet::{PaperLaw, Kernel, problems::uniaxial_sphere::held_collapse};
@@ -442,20 +459,27 @@ pub fn held_collapse<L: FiberLaw>(
             lo.1
         )));
     }
+    let mut lo = lo;
     let mut hi = None;
     if let Some(es) = law.lock_strain() {
-        for k in [1e-2, 1e-3, 1e-4, 1e-6] {
-            let e = es * (1.0 - k);
-            match collapsed_sign(law, e) {
-                Ok(v) if v > 0.0 => {
-                    hi = Some((e, v));
-                    break;
-                }
-                Ok(_) => {}
-                // Closer to the lock than the quadrature resolves: no collapse found.
-                Err(FiberError::NoConvergence { .. }) => break,
-                Err(e) => return Err(e),
+        // Probes at gaps of decades to the lock, then the largest double below it: the average
+        // increases with lz, so a negative value there proves that no representable stretch
+        // below the lock collapses. The last negative probe is the bracket's low end.
+        let last = f64::from_bits(es.to_bits() - 1);
+        let probes = (1..=16)
+            .map(|k| es * (1.0 - 10f64.powi(-k)))
+            .chain(std::iter::once(last))
+            .filter(|&e| e > 0.0 && e < es);
+        for e in probes {
+            if e <= lo.0 {
+                continue;
             }
+            let v = collapsed_sign(law, e)?;
+            if v > 0.0 {
+                hi = Some((e, v));
+                break;
+            }
+            lo = (e, v);
         }
         if hi.is_none() {
             return Ok(None);
@@ -540,7 +564,7 @@ pub fn solve_held_sphere<L: FiberLaw>(
     let mut lo_x = -(0.5 * e1.ln_1p()).clamp(1e-300, 0.5);
     let mut lo = (lo_x, f(lo_x)?);
     while lo.1 > 0.0 {
-        if lo_x <= LN_LX_MIN_HELD {
+        if lo_x <= LN_LX_MIN {
             return Err(FiberError::NoConvergence {
                 solver: "3D stretch thinning lateral stretch",
                 reason: format!(
@@ -549,7 +573,7 @@ pub fn solve_held_sphere<L: FiberLaw>(
                 ),
             });
         }
-        lo_x = (lo_x * 2.0).max(LN_LX_MIN_HELD);
+        lo_x = (lo_x * 2.0).max(LN_LX_MIN);
         lo = (lo_x, f(lo_x)?);
     }
     let tol = Tolerance {
