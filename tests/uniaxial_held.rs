@@ -329,3 +329,57 @@ fn beyond_the_collapse_is_refused_and_sweeps_end_there() {
     let pts = lin.sweep_held(Dim::Three, &opts).unwrap();
     assert!(pts.last().unwrap().point.stretch < 4.3088047073290070);
 }
+
+/// Held points and refusals at `X = 0.999, 0.99999, 0.9999999` for `eta = 0.5, 0.9`: eta 0.5
+/// answers at 0.999 and refuses the other two with its collapse stretch (at
+/// `X_c = 1 - 1.45e-5`, within the bracket the refusals imply); eta 0.9 answers all three (its
+/// collapse is at `X = 1 - 8.8e-9`), with `lx` decreasing, `Sigma_zz` growing like `1/gap`, and
+/// the equilibrium `I_x = 0` checked through the general-F stress (an independent path: the
+/// deformation gradient's eigen-decomposition, then `principal`). Before, `X = 0.99999` failed
+/// in the collapse's quadrature ("more than 20000 panels").
+#[test]
+fn near_lock_points_and_refusals() {
+    let law = PaperLaw::new(0.5, 0.3).unwrap();
+    let c = held_collapse(&law, Kernel::Virial).unwrap().unwrap();
+    let xc = c.reduced.unwrap();
+    assert!(xc > 0.999 && xc < 0.99999, "{xc}");
+    let p = solve_held_sphere(&law, Kernel::Virial, Stretch::Reduced(0.999)).unwrap();
+    assert!(p.point.lambda_x > 0.1 && p.point.lambda_x < 0.5);
+    for x in [0.99999, 0.9999999] {
+        match solve_held_sphere(&law, Kernel::Virial, Stretch::Reduced(x)) {
+            Err(FiberError::HeldCollapse { collapse, .. }) => assert_eq!(collapse, c.stretch),
+            other => panic!("X = {x}: {other:?}"),
+        }
+    }
+    // Just below the collapse a point solves, with a small lateral stretch.
+    let below = solve_held_sphere(&law, Kernel::Virial, Stretch::Strain(c.strain - 1e-9)).unwrap();
+    assert!(below.point.lambda_x < 1e-2, "{}", below.point.lambda_x);
+    let law = PaperLaw::new(0.9, 0.3).unwrap();
+    let c9 = held_collapse(&law, Kernel::Virial).unwrap().unwrap();
+    assert!(c9.reduced.unwrap() > 0.9999999 && c9.reduced.unwrap() < 1.0);
+    let mut prev: Option<(f64, f64, f64)> = None;
+    for x in [0.999, 0.99999, 0.9999999] {
+        let h = solve_held_sphere(&law, Kernel::Virial, Stretch::Reduced(x)).unwrap();
+        let p = h.point;
+        let gap = 0.3 - 0.3 * x;
+        let f = vec![
+            vec![p.stretch, 0.0, 0.0],
+            vec![0.0, 1.0, 0.0],
+            vec![0.0, 0.0, p.lambda_x],
+        ];
+        let s = stress_state(&law, Kernel::Virial, &f).unwrap();
+        assert!(
+            s.cauchy[2][2].abs() < 1e-12 * s.cauchy[0][0].abs(),
+            "X = {x}: sigma_xx {:e}",
+            s.cauchy[2][2]
+        );
+        if let Some((lx, sz, g)) = prev {
+            assert!(p.lambda_x < lx);
+            // Sigma_zz = lz I_z/lx with I_z ~ 1/gap and lx falling: two decades of gap give
+            // 50 to 500 times the stress (measured 185 and 316).
+            let growth = p.sigma_zz / sz * gap / g;
+            assert!(growth > 0.5 && growth < 5.0, "X = {x}: {growth}");
+        }
+        prev = Some((p.lambda_x, p.sigma_zz, gap));
+    }
+}

@@ -192,3 +192,39 @@ fn small_strain_closed_forms_match_the_solver() {
     }
     assert!(matches!(nu_c(0.0), Err(FiberError::EtaOutOfRange { .. })));
 }
+
+/// Below `lx = 1e-12` (issue 12): near the lock `lx ~ delta^gamma` with
+/// `gamma = 2 eps*^3/(eta (1 + eps*)^2)` (MODEL.md §11, "The 3D lock"), so for `eta = 0.01`
+/// (`gamma = 3.195`) `X = 1 - 1e-10` needs `lx = 3.6e-30`, which the solver refused before
+/// (`LN_LX_MIN = ln 1e-12`). The local slope `d ln lx/d ln delta` between decades of the gap
+/// approaches `gamma` (closed form, no reference needed), at both `eta = 0.01` and `0.05`,
+/// with the difference shrinking by at least tenfold per two decades (the rate).
+#[test]
+fn lateral_stretch_below_1e_12_follows_the_lock_power_law() {
+    for eta in [0.01, 0.05] {
+        let law = PaperLaw::new(eta, 0.3).unwrap();
+        let gamma = 2.0 * 0.3f64.powi(3) / (eta * 1.3f64.powi(2));
+        let ln_lx = |k: i32| {
+            let x = 1.0 - 10f64.powi(-k);
+            let p = solve_uniaxial_sphere(&law, Kernel::Virial, Stretch::Reduced(x))
+                .unwrap_or_else(|e| panic!("eta {eta}, X = 1 - 1e-{k}: {e}"));
+            (p.ln_lambda_x, (0.3 - 0.3 * x).ln())
+        };
+        let pts: Vec<(f64, f64)> = [6, 8, 10, 12, 14].iter().map(|&k| ln_lx(k)).collect();
+        let slopes: Vec<f64> = pts
+            .windows(2)
+            .map(|w| (w[1].0 - w[0].0) / (w[1].1 - w[0].1))
+            .collect();
+        let errs: Vec<f64> = slopes.iter().map(|s| (s - gamma).abs()).collect();
+        for w in errs.windows(2) {
+            assert!(w[1] < 0.1 * w[0] || w[1] < 1e-9, "eta {eta}: {errs:?}");
+        }
+        assert!(
+            errs[3] < 1e-9,
+            "eta {eta}: slopes {slopes:?}, gamma {gamma}"
+        );
+        if eta == 0.01 {
+            assert!(pts[2].0 < (1e-20f64).ln(), "lx {}", pts[2].0.exp());
+        }
+    }
+}

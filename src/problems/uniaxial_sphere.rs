@@ -41,7 +41,18 @@ fn lateral_averages<L: FiberLaw, D: Number>(
     e1: D,
     x: D,
 ) -> Result<[D; 3], FiberError> {
-    axisymmetric_stress_both(law, kernel, [e1, x.exp_m1()], [e1 + 1.0, x.exp()])
+    let et = x.exp_m1();
+    axisymmetric_stress_both(law, kernel, [e1, et], [e1 + 1.0, lateral_stretch(et, x)])
+}
+
+/// `exp(x)` given `et = exp(x) - 1`: `1 + et` above `x = -ln 2` (one transcendental fewer per
+/// residual; exact enough there), `exp(x)` below, where `et` loses the stretch's digits.
+fn lateral_stretch<D: Number>(et: D, x: D) -> D {
+    if x.re() > -std::f64::consts::LN_2 {
+        et + 1.0
+    } else {
+        x.exp()
+    }
 }
 
 struct Lateral<'a, L> {
@@ -241,11 +252,12 @@ fn held_averages<L: FiberLaw, D: Number>(
     e1: D,
     x: D,
 ) -> Result<SphereAverages<D>, FiberError> {
+    let et = x.exp_m1();
     principal_both(
         law,
         kernel,
-        [e1, D::zero(), x.exp_m1()],
-        [e1 + 1.0, D::one(), x.exp()],
+        [e1, D::zero(), et],
+        [e1 + 1.0, D::one(), lateral_stretch(et, x)],
     )
 }
 
