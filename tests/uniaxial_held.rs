@@ -13,6 +13,7 @@ mod common;
 use common::{AD_FD_RTOL, load, num, rel};
 use fibernet::kernel::Kernel;
 use fibernet::kernel::general::stress_state;
+use fibernet::kernel::sphere::principal_both;
 use fibernet::problems::uniaxial_sphere::{
     held_collapse, order_s3, order_s3_general, solve_held_sphere, sweep_held_sphere,
 };
@@ -382,4 +383,37 @@ fn near_lock_points_and_refusals() {
         }
         prev = Some((p.lambda_x, p.sigma_zz, gap));
     }
+}
+
+/// The held kernel itself at the lock's doorstep: `principal_both` at `F = diag(lz, 1, 1e-100)`
+/// (the exact axial strain with the stretches) against the collapsed average `I_x(lz, 0)` of
+/// tools/ref_held_near_lock.py (records `ix0`, mpmath at 24 digits checked at 30; the difference
+/// between `lx = 1e-100` and `0` is `O(lx)`), at `X = 0.99999` (eta 0.5) and `X = 0.9999999`
+/// (eta 0.9). With the gap formed by subtraction (before) the first was off by `5e-11`.
+#[test]
+fn held_kernel_near_lock_matches_collapsed_reference() {
+    let data = load("held_near_lock.json");
+    let recs: Vec<_> = data["records"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["kind"] == "ix0")
+        .collect();
+    assert!(!recs.is_empty());
+    let mut worst = 0.0f64;
+    for r in recs {
+        let law = PaperLaw::new(num(r, "eta").unwrap(), 0.3).unwrap();
+        let e1 = num(r, "e1").unwrap();
+        let s = principal_both(
+            &law,
+            Kernel::Virial,
+            [e1, 0.0, -1.0],
+            [1.0 + e1, 1.0, 1e-100],
+        )
+        .unwrap();
+        let err = rel(s.i[2], num(r, "ix0").unwrap());
+        worst = worst.max(err);
+        assert!(err < 1e-12, "{r}: {} ({err:e})", s.i[2]);
+    }
+    eprintln!("WORST held kernel near the lock {worst:e}");
 }

@@ -32,7 +32,8 @@ Held points near the lock: lx from I_x(lz, lx) = 0 with the 3D average about the
 (as tools/ref_uniaxial_held.py: outer phi by Gauss-Legendre, inner c by tanh-sinh), here with
 the lock gap formed as delta + (lz^2 - |m|^2)/(lz + |m|) and geometric cuts toward c = 1.
 
-The collapse at mp.dps = 30, recomputed at 36; the held points at mp.dps = 20, recomputed at 24;
+The collapse at mp.dps = 30, recomputed at 36; the collapsed average itself (records "ix0", the
+kernel's limit at a vanishing lx) at 24, recomputed at 30; the held points at 20, recomputed at 24;
 the agreeing digits recorded (asserted >= 14: the tests ask 1e-12).
 """
 import json
@@ -50,6 +51,8 @@ RECORDS = [
     ("collapse_0.5", "collapse", 0.5, None),
     ("collapse_0.9", "collapse", 0.9, None),
     ("collapse_1.0", "collapse", 1.0, None),
+    ("ix0_0.5_0.99999", "ix0", 0.5, 0.99999),
+    ("ix0_0.9_0.9999999", "ix0", 0.9, 0.9999999),
     ("point_0.5_0.999", "point", 0.5, 0.999),
     ("point_0.9_0.999", "point", 0.9, 0.999),
     ("point_0.9_0.99999", "point", 0.9, 0.99999),
@@ -212,7 +215,7 @@ def compute(name, kind, eta, X):
     res = []
     # The held points (a 3D root) at 20 digits checked at 24 (the gap is formed exactly, so 20
     # digits leave the 1e-12 of the tests far behind); the collapse at 30 checked at 36.
-    for dps in ((20, 24) if kind == "point" else (30, 36)):
+    for dps in {"point": (20, 24), "ix0": (24, 30)}.get(kind, (30, 36)):
         mp.mp.dps = dps
         if kind == "collapse":
             d, e_last, v = collapse(eta)
@@ -235,7 +238,7 @@ def compute(name, kind, eta, X):
     lo, hi = res
     digits = min(float(-mp.log10(abs(hi[k] / lo[k] - 1) + mp.mpf(10) ** -40)) for k in lo)
     assert digits >= 14, (name, digits)
-    rec["dps"] = 20 if kind == "point" else 30
+    rec["dps"] = {"point": 20, "ix0": 24}.get(kind, 30)
     rec.update({k: s(v) for k, v in lo.items()})
     rec["digits"] = round(digits, 1)
     return rec
@@ -267,7 +270,7 @@ def main():
         order = [r[0] for r in RECORDS]
         cur.sort(key=lambda r: order.index(r["name"]))
         with open(OUT, "w") as fh:
-            json.dump({"source": "tools/ref_held_near_lock.py (mpmath, dps 30, checked at 36)",
+            json.dump({"source": "tools/ref_held_near_lock.py (mpmath; each record's dps, checked at a higher one)",
                        "records": cur}, fh, indent=1)
             fh.write("\n")
 
