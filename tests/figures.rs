@@ -607,8 +607,8 @@ fn every_3d_panel_is_rendered_as_well_formed_svg() {
     }
     assert_eq!(series("fig-sphere-uniaxial-nu.svg"), 8);
     assert_eq!(series("fig-sphere-uniaxial-fb.svg"), 8);
-    // Two eta and the linear law, free and held.
-    assert_eq!(series("fig-sphere-held-nu.svg"), 6);
+    // Three eta and the linear law, free and held.
+    assert_eq!(series("fig-sphere-held-nu.svg"), 8);
     // sigma_xx, sigma_yy, sigma_zz over sigma_xy for the collagen law and for linear fibers.
     assert_eq!(series("fig-saenopy-shear-normal.svg"), 6);
     // 3D and 2D curves and their linear-fiber lines.

@@ -417,3 +417,33 @@ fn held_kernel_near_lock_matches_collapsed_reference() {
     }
     eprintln!("WORST held kernel near the lock {worst:e}");
 }
+
+/// For a tiny `eta` the collapse comes at a tiny strain: the buckled fibers' collapsed stress,
+/// `eta (1/3 - pi/4)`, is balanced by the taut cone about the stretch axis, whose contribution
+/// grows like `(lz - 1)^(5/2)` (strain `lz - 1` times the cone's solid angle `(lz - 1)^(3/2)`),
+/// so `lz_c - 1 ~ eta^(2/5)`. The local exponent between decades of `eta` approaches `2/5` at the
+/// rate of the correction, `O(lz_c - 1)` (shrinking 10^(2/5)-fold per decade); down to
+/// `eta = 1e-200`, whose collapse strain is near `1e-80` (`lz_c = 1` in doubles).
+#[test]
+fn tiny_eta_collapses_at_strain_eta_to_the_two_fifths() {
+    let strain = |eta: f64| {
+        held_collapse(&PaperLaw::new(eta, f64::INFINITY).unwrap(), Kernel::Virial)
+            .unwrap()
+            .unwrap()
+            .strain
+    };
+    let etas = [1e-4, 1e-6, 1e-8, 1e-10, 1e-12];
+    let d: Vec<f64> = etas.iter().map(|&e| strain(e)).collect();
+    let dev: Vec<f64> = d
+        .windows(2)
+        .map(|w| ((w[1] / w[0]).ln() / (1e-2f64).ln() - 0.4).abs())
+        .collect();
+    println!("strains {d:?}, |slope - 2/5| {dev:?}");
+    for w in dev.windows(2) {
+        assert!(w[1] < 0.5 * w[0], "{dev:?}");
+    }
+    assert!(dev[dev.len() - 1] < 1e-4, "{dev:?}");
+    let tiny = strain(1e-200);
+    let ratio = tiny / strain(1e-100) / 1e-40;
+    assert!((ratio - 1.0).abs() < 1e-6, "{tiny:e}: {ratio}");
+}

@@ -350,9 +350,14 @@ fn ix_collapsed_to<L: FiberLaw, D: Number>(
     let mut outer = |p: D| -> [D; 1] {
         let (sp, cp) = p.sin_cos();
         let l = (big * cp * cp + 1.0).sqrt();
-        // The crossover cos t' = 1/L: taut for t' below it.
-        let tc = if l.re() > 1.0 {
-            l.recip().acos()
+        // `L - 1 = (L^2 - 1)/(L + 1)` and the strain `e = L cos t' - 1 = (L - 1) - 2 L sin^2(t'/2)`
+        // without the cancellation of `L cos t' - 1`: at small strain (a tiny `eta` collapses at
+        // `lz - 1 ~ 1e-3`) that difference carries an absolute rounding of `1e-16`, above the
+        // inner panel tests of an average of size `1e-8`.
+        let lm1 = big * cp * cp / (l + 1.0);
+        // The crossover `e = 0`: `sin^2(t'/2) = (L - 1)/(2L)`; taut for `t'` below it.
+        let tc = if lm1.re() > 0.0 {
+            (lm1 / (l * 2.0)).sqrt().asin() * 2.0
         } else {
             D::zero()
         };
@@ -368,12 +373,12 @@ fn ix_collapsed_to<L: FiberLaw, D: Number>(
         let tc_re = tc.re();
         let gap_axis = lock_gap.map(|g| g + big * sp * sp / (lz + l));
         let v = adaptive::integrate(&breaks, inner_rtol, &mut |t: D| {
-            let (st, ct) = t.sin_cos();
-            let e = l * ct - 1.0;
+            let st = t.sin();
+            let h = (t * 0.5).sin();
+            let e = lm1 - l * h * h * 2.0;
             let tension = if t.re() >= tc_re {
                 e * law.buckled_ratio(e)
             } else {
-                let h = (t * 0.5).sin();
                 let gap = gap_axis.map(|g| g + l * h * h * 2.0);
                 e * law.taut_ratio(e, gap)
             };
@@ -465,6 +470,12 @@ pub fn held_collapse<L: FiberLaw>(
         solver: "3D stretch thinning collapse stretch",
         reason: why,
     };
+    if lo.1 == 0.0 && law.stiffness_ratio() < 1e-300 {
+        return Err(fail(format!(
+            "eta = {:e} is so small that the collapsed normal stress eta (1/3 - pi/4) at lz = 1 underflows to 0 (the collapse strain would be about 1.656 eta^(2/5))",
+            law.stiffness_ratio()
+        )));
+    }
     if lo.1 >= 0.0 {
         return Err(fail(format!(
             "the collapsed normal stress is {} >= 0 at lz = 1",
@@ -507,9 +518,21 @@ pub fn held_collapse<L: FiberLaw>(
             e *= 2.0;
         }
     }
-    let hi = hi.ok_or_else(|| {
+    let mut hi = hi.ok_or_else(|| {
         fail("the collapsed normal stress stays negative up to the lock (or lz = 1e6)".into())
     })?;
+    // A tiny `eta` collapses at a tiny strain (`lz_c - 1 = 1.656 eta^(2/5)` as `eta -> 0`, down
+    // to `1e-120` at `eta = 1e-300`): narrow a bracket that starts at zero strain to one decade
+    // first, so that Newton's method is not left with hundreds of bisections.
+    while lo.0 == 0.0 && hi.0 > 1e-290 {
+        let e = 0.1 * hi.0;
+        let v = f(e)?;
+        if v < 0.0 {
+            lo = (e, v);
+        } else {
+            hi = (e, v);
+        }
+    }
     let tol = Tolerance {
         abs: 1e-300,
         rel: 4.0 * f64::EPSILON,

@@ -21,7 +21,7 @@ const SWEEP: usize = 120;
 const KERNEL: Kernel = Kernel::Virial;
 const X_LABEL: &str = "(λ_{z} − 1)/ε*";
 /// The buckling ratios of the stretch-thinning panel.
-const HELD_ETAS: [f64; 2] = [0.05, 0.2];
+const HELD_ETAS: [f64; 3] = [0.05, 0.2, 0.5];
 
 /// saenopy's collagen parameters, `SemiAffineFiberMaterial(1645, 0.0008, 0.0075, 0.033)`: the
 /// material of the relaxation and regularization examples of saenopy's documentation
@@ -491,16 +491,21 @@ mod tests {
     fn held_paths_end_at_their_collapse() {
         let p = held_panel().unwrap();
         let marks = &p.marks.as_ref().unwrap().points;
-        // eta = 0.05 (X_c = 0.9097) and 0.2 (X_c = 0.9961) collapse before the lock; the linear
-        // reference (lz_c = 4.31, beyond the panel) does not.
-        assert_eq!(marks.len(), 2, "{marks:?}");
-        for (&(xc, nu_c), eta) in marks.iter().zip([0.05, 0.2]) {
+        // eta = 0.05 (X_c = 0.9097), 0.2 (X_c = 0.9961) and 0.5 (X_c = 1 - 1.45e-5) collapse
+        // before the lock; the linear reference (lz_c = 4.31, beyond the panel) does not.
+        assert_eq!(marks.len(), 3, "{marks:?}");
+        for (&(xc, nu_c), eta) in marks.iter().zip(HELD_ETAS) {
             let c = curve(&p, &format!("{}, y held", eta_label(eta)));
             let &(x, nu) = c.points.last().unwrap();
             assert!(x < xc && xc - x < 1e-4 * xc, "eta {eta}: {x} vs {xc}");
             // nu = (1 - lx)/(lz - 1) -> 1/(lz_c - 1) from below as lx -> 0 (linearly in
-            // lz_c - lz; at the last point, 4e-5 X_c before the collapse, lx is 1e-3 or less).
-            assert!(nu < nu_c && nu / nu_c > 0.995, "eta {eta}: {nu} vs {nu_c}");
+            // lz_c - lz). At the last point, 4e-5 X_c before the collapse, lx is 1e-3 or less
+            // for eta = 0.05, 0.2; at eta = 0.5 that is farther than the collapse is from the
+            // lock (1.45e-5), and lx is still 0.07 there.
+            assert!(nu < nu_c, "eta {eta}: {nu} vs {nu_c}");
+            if eta < 0.5 {
+                assert!(nu / nu_c > 0.995, "eta {eta}: {nu} vs {nu_c}");
+            }
         }
         assert!((marks[0].0 - 0.9097018094587623).abs() < 1e-12);
     }
