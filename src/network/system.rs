@@ -135,7 +135,7 @@ pub struct System {
     stores: Vec<bool>,
     /// The slots some fiber adds into (the node-diagonal blocks, any off-diagonal block of a
     /// duplicated fiber, the diagonal of a free dof without fibers): the only ones zeroed
-    /// before an assembly into a reused buffer (a few per node, against 50 per node in all).
+    /// before an assembly into a reused buffer (a few per node, against about 26 per node in all).
     accumulated: Vec<u32>,
     diag: Vec<usize>,
     /// `1/L0` of every fiber.
