@@ -217,8 +217,7 @@ fn limits_dim3() {
 /// tools/ref_held_collapse.py (tests/data/held_collapse.json, mpmath); none with the unit kernel.
 #[test]
 fn limits_dim3_prints_the_held_collapse() {
-    let data: serde_json::Value =
-        serde_json::from_str(include_str!("data/held_collapse.json")).unwrap();
+    let data = common::load("held_collapse.json");
     let case = |name: &str| {
         data["cases"]
             .as_array()
@@ -228,7 +227,7 @@ fn limits_dim3_prints_the_held_collapse() {
             .unwrap_or_else(|| panic!("{name}"))
             .clone()
     };
-    let num = |v: &serde_json::Value| v.as_str().unwrap().parse::<f64>().unwrap();
+    let num = |c: &serde_json::Value, key: &str| common::num(c, key).unwrap();
     let paper = case("paper_0.05_0.3");
     let v = json(&[
         "limits",
@@ -241,13 +240,13 @@ fn limits_dim3_prints_the_held_collapse() {
         "--json",
     ]);
     let lz = v["held_collapse"].as_f64().unwrap();
-    assert!((lz / num(&paper["lz_c"]) - 1.0).abs() < 1e-14, "{lz}");
+    assert!((lz / num(&paper, "lz_c") - 1.0).abs() < 1e-14, "{lz}");
     let x = v["held_collapse_reduced"].as_f64().unwrap();
-    assert!((x / num(&paper["reduced_c"]) - 1.0).abs() < 1e-13, "{x}");
+    assert!((x / num(&paper, "reduced_c") - 1.0).abs() < 1e-13, "{x}");
     let linear = json(&["limits", "--dim", "3", "--law", "linear", "--json"]);
     let lz = linear["held_collapse"].as_f64().unwrap();
     assert!(
-        (lz / num(&case("linear")["lz_c"]) - 1.0).abs() < 1e-14,
+        (lz / num(&case("linear"), "lz_c") - 1.0).abs() < 1e-14,
         "{lz}"
     );
     assert!(linear.get("held_collapse_reduced").is_none());
