@@ -375,11 +375,13 @@ fn ix_collapsed_to<L: FiberLaw, D: Number>(
         let v = adaptive::integrate(&breaks, inner_rtol, &mut |t: D| {
             let st = t.sin();
             let h = (t * 0.5).sin();
-            let e = lm1 - l * h * h * 2.0;
+            // `L (1 - cos t')`, in the strain and in the gap to the lock.
+            let drop = l * h * h * 2.0;
+            let e = lm1 - drop;
             let tension = if t.re() >= tc_re {
                 e * law.buckled_ratio(e)
             } else {
-                let gap = gap_axis.map(|g| g + l * h * h * 2.0);
+                let gap = gap_axis.map(|g| g + drop);
                 e * law.taut_ratio(e, gap)
             };
             [tension * st * st]

@@ -7,10 +7,10 @@
 
 use super::plot::{Axis, Curve, Ink, Legend, Marker, Marks, Plot, Points, Stroke};
 use super::{ETAS, FigureError, LINEAR_LABEL, Manifest, eta_label, kernel_name, write_all};
-use crate::kernel::general::{Dim, Rheometer, rheometer};
+use crate::kernel::general::{Dim, Rheometer, RheometerPoint, rheometer};
 use crate::problems::uniaxial::UniaxialPoint;
 use crate::problems::uniaxial_sphere::{held_collapse, sweep_held_sphere, sweep_uniaxial_sphere};
-use crate::{FiberLaw, Kernel, PaperLaw, SaenopyLaw};
+use crate::{Kernel, PaperLaw, SaenopyLaw};
 use std::path::Path;
 
 /// `eps*` of the uniaxial panels, and the stretch scale of the material-linear reference.
@@ -208,17 +208,11 @@ fn held_panel() -> Result<Plot, FigureError> {
 }
 
 /// The stress of a rheometer curve: `sigma_xy` in shear, `sigma_xx` in extension.
-fn rheometer_stress<L: FiberLaw>(
-    law: &L,
-    dim: Dim,
-    kind: Rheometer,
-    gamma: f64,
-) -> Result<f64, FigureError> {
-    let p = rheometer(law, KERNEL, dim, kind, gamma)?;
-    Ok(match kind {
+fn rheometer_stress(p: &RheometerPoint, kind: Rheometer) -> f64 {
+    match kind {
         Rheometer::Shear => p.cauchy[0][1],
         Rheometer::Extension => p.cauchy[0][0],
-    })
+    }
 }
 
 /// Every how many strains of a rheometer curve `dW/dgamma` is marked.
@@ -284,19 +278,23 @@ fn rheometer_panel(kind: Rheometer) -> Result<Plot, FigureError> {
         .into_iter()
         .enumerate()
     {
-        let pts = strains
+        let states = strains
             .iter()
-            .map(|&s| Ok((s, rheometer_stress(&law, dim, kind, at(s))?)))
+            .map(|&s| Ok((s, rheometer(&law, KERNEL, dim, kind, at(s))?)))
             .collect::<Result<Vec<_>, FigureError>>()?;
+        let pts = states
+            .iter()
+            .map(|(s, q)| (*s, rheometer_stress(q, kind)))
+            .collect();
         p.curve(Curve::new(format!("{name}, {what}"), Stroke::Solid(i), pts));
-        // `dW/dgamma`, the rheometer's work-conjugate stress, computed on its own: in simple shear
-        // `J = 1` and `sigma_xy = P_xy`, in extension `J = gamma` and `sigma_xx = P_xx`, so it
-        // falls on the Cauchy curve.
-        let dw = strains
+        // `dW/dgamma`, the rheometer's work-conjugate stress (from the Piola stress, the curve
+        // from the Cauchy one): in simple shear `J = 1` and `sigma_xy = P_xy`, in extension
+        // `J = gamma` and `sigma_xx = P_xx`, so it falls on the Cauchy curve.
+        let dw = states
             .iter()
             .step_by(DW_EVERY)
-            .map(|&s| Ok((s, rheometer(&law, KERNEL, dim, kind, at(s))?.dw_dgamma, 0.0)))
-            .collect::<Result<Vec<_>, FigureError>>()?;
+            .map(|(s, q)| (*s, q.dw_dgamma, 0.0))
+            .collect();
         p.points.push(Points {
             label: Some(format!("{name}: dW/dγ")),
             marker: Marker::Circle,
@@ -568,7 +566,8 @@ mod tests {
                     Rheometer::Shear => g,
                     Rheometer::Extension => 1.0 + g,
                 };
-                let s = rheometer_stress(&law, dim, kind, at).unwrap() / g;
+                let q = rheometer(&law, KERNEL, dim, kind, at).unwrap();
+                let s = rheometer_stress(&q, kind) / g;
                 let m = linear_modulus(dim, kind);
                 assert!((s / m - 1.0).abs() < 1e-5, "{dim:?} {kind:?}: {s} vs {m}");
             }
