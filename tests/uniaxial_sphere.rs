@@ -193,6 +193,41 @@ fn small_strain_closed_forms_match_the_solver() {
     assert!(matches!(nu_c(0.0), Err(FiberError::EtaOutOfRange { .. })));
 }
 
+/// Near the lock the lateral stretch falls far below `1e-12` (`3.6e-30` at `eta = 0.01`,
+/// `X = 1 - 1e-10`). Against tools/ref_uniaxial_thin.py (tests/data/uniaxial_thin_reference.json:
+/// mpmath at 30 digits checked at 36, in the variable `c = a sinh t` that opens the layer at
+/// `c = 0`, with the lock gap formed from its exact parts): `lambda_x`, `nu`, `Sigma_zz`, `S3`
+/// and `fb` to 1e-11, as the points above.
+#[test]
+fn thin_points_near_the_lock_match_reference() {
+    let data = load("uniaxial_thin_reference.json");
+    let recs = data["records"].as_array().unwrap();
+    assert!(recs.len() >= 4);
+    let mut worst = (0.0f64, String::new());
+    for c in recs {
+        let law = law_of(c);
+        let x = num(c, "value").unwrap();
+        let p = solve_uniaxial_sphere(&law, Kernel::Virial, Stretch::Reduced(x))
+            .unwrap_or_else(|e| panic!("{c}: {e}"));
+        assert_eq!(p.strain, num(c, "e1").unwrap(), "the axial strain eps* X");
+        for (name, got, key) in [
+            ("lambda_x", p.lambda_x, "lambda_x"),
+            ("ln_lambda_x", p.ln_lambda_x, "ln_lambda_x"),
+            ("nu", p.nu, "nu"),
+            ("sigma_zz", p.sigma_zz, "sigma_zz"),
+            ("s3", p.s, "s3"),
+            ("fb", p.fb, "fb"),
+        ] {
+            let err = rel(got, num(c, key).unwrap());
+            if err > worst.0 || err.is_nan() {
+                worst = (err, format!("{name} {c}: {got}"));
+            }
+        }
+    }
+    eprintln!("WORST {:e} {}", worst.0, worst.1);
+    assert!(worst.0 < 1e-11, "{:e} {}", worst.0, worst.1);
+}
+
 /// Below `lx = 1e-12` (issue 12): near the lock `lx ~ delta^gamma` with
 /// `gamma = 2 eps*^3/(eta (1 + eps*)^2)` (MODEL.md §11, "The 3D lock"), so for `eta = 0.01`
 /// (`gamma = 3.195`) `X = 1 - 1e-10` needs `lx = 3.6e-30`, which the solver refused before

@@ -32,7 +32,7 @@ Held points near the lock: lx from I_x(lz, lx) = 0 with the 3D average about the
 (as tools/ref_uniaxial_held.py: outer phi by Gauss-Legendre, inner c by tanh-sinh), here with
 the lock gap formed as delta + (lz^2 - |m|^2)/(lz + |m|) and geometric cuts toward c = 1.
 
-The collapse at mp.dps = 30, recomputed at 36; the collapsed average itself (records "ix0", the
+The collapse located at mp.dps = 15, then polished at 20 and recomputed at 24; the collapsed average itself (records "ix0", the
 kernel's limit at a vanishing lx) at 24, recomputed at 30; the held points at 20, recomputed at 24;
 the agreeing digits recorded (asserted >= 14: the tests ask 1e-12).
 """
@@ -78,7 +78,14 @@ def tension(eta, e, gap, taut):
 
 
 def ix0(eta, delta):
-    """I_x(lz, 0) at lz = 1 + eps* - delta (module docs)."""
+    """I_x(lz, 0) at lz = 1 + eps* - delta (module docs); each value is logged to stderr."""
+    v = ix0_value(eta, delta)
+    print(f"  ix0 eta {eta} dps {mp.mp.dps} delta {mp.nstr(delta, 17)}: {mp.nstr(v, 17)}",
+          file=sys.stderr, flush=True)
+    return v
+
+
+def ix0_value(eta, delta):
     eta, delta, es = mp.mpf(eta), mp.mpf(delta), mp.mpf(ES)
     lz = 1 + es - delta
     big = lz * lz - 1
@@ -105,10 +112,20 @@ def ix0(eta, delta):
     return 2 / mp.pi * mp.quad(outer, pts)
 
 
-def collapse(eta):
-    """delta_c with I_x(delta_c) = 0, or None when I_x < 0 at the last double below eps*."""
+def collapse(eta, start=None):
+    """delta_c with I_x(delta_c) = 0, or None when I_x < 0 at the last double below eps*.
+
+    Without `start` the root is bracketed by decades in y = ln delta and solved (Anderson); with
+    `start` (the root found at a lower precision) the secant method polishes it in a few steps.
+    """
     e_last = math.nextafter(ES, 0.0)  # the largest double strain below the lock
     d_last = mp.mpf(ES) - mp.mpf(e_last)
+    if start is not None:
+        if start == "none":
+            return None, e_last, ix0(eta, d_last)
+        y0 = mp.log(mp.mpf(start))
+        y = mp.findroot(lambda y: ix0(eta, mp.exp(y)), (y0, y0 + mp.mpf("1e-9")), solver="secant")
+        return mp.exp(y), e_last, None
     if ix0(eta, d_last) < 0:
         return None, e_last, ix0(eta, d_last)
     # Bracket in y = ln delta by decades.
@@ -188,7 +205,10 @@ def held_point(eta, X):
     delta = mp.mpf(ES) - ea
 
     def ix(x):
-        return held_averages(eta, ea, delta, x, ["jt"])["ix"]
+        v = held_averages(eta, ea, delta, x, ["jt"])["ix"]
+        print(f"  ix eta {eta} X {X} dps {mp.mp.dps} x {mp.nstr(x, 17)}: {mp.nstr(v, 17)}",
+              file=sys.stderr, flush=True)
+        return v
 
     dps = mp.mp.dps
     mp.mp.dps = 12
@@ -214,11 +234,18 @@ def compute(name, kind, eta, X):
     rec = {"name": name, "kind": kind, "eta": eta, "eps_star": ES}
     res = []
     # The held points (a 3D root) at 20 digits checked at 24 (the gap is formed exactly, so 20
-    # digits leave the 1e-12 of the tests far behind); the collapse at 30 checked at 36.
-    for dps in {"point": (20, 24), "ix0": (24, 30)}.get(kind, (30, 36)):
+    # digits leave the 1e-12 of the tests far behind); the collapse at 20 checked at 24.
+    start = None
+    if kind == "collapse":
+        # Located at 15 digits (each evaluation of the collapsed average costs ~20 s), then
+        # polished by the secant method at 20 and 24 digits.
+        mp.mp.dps = 15
+        d, _, _ = collapse(eta)
+        start = "none" if d is None else mp.nstr(d, 15)
+    for dps in {"point": (20, 24), "ix0": (24, 30)}.get(kind, (20, 24)):
         mp.mp.dps = dps
         if kind == "collapse":
-            d, e_last, v = collapse(eta)
+            d, e_last, v = collapse(eta, start)
             if d is None:
                 res.append({"ix0_at_last_double": v})
                 rec["e_last"] = repr(e_last)
@@ -238,7 +265,7 @@ def compute(name, kind, eta, X):
     lo, hi = res
     digits = min(float(-mp.log10(abs(hi[k] / lo[k] - 1) + mp.mpf(10) ** -40)) for k in lo)
     assert digits >= 14, (name, digits)
-    rec["dps"] = {"point": 20, "ix0": 24}.get(kind, 30)
+    rec["dps"] = {"point": 20, "ix0": 24}.get(kind, 20)
     rec.update({k: s(v) for k, v in lo.items()})
     rec["digits"] = round(digits, 1)
     return rec
@@ -246,6 +273,10 @@ def compute(name, kind, eta, X):
 
 def main():
     args = sys.argv[1:]
+    if "-h" in args or "--help" in args:
+        print(__doc__)
+        print("records:", " ".join(r[0] for r in RECORDS))
+        return
     only = None
     if "--only" in args:
         only = [a for a in args[args.index("--only") + 1:] if not a.startswith("--")]

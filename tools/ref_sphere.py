@@ -7,7 +7,8 @@ root:
 
 It writes tests/data/sphere_reference.json (``--only-general`` recomputes the general cases of
 an existing file, ``--only-stretches`` the cases given by stretches with a tiny one, method in
-``thin``).  Deterministic (no randomness, no timing in the file).
+``thin``; ``--only-lock [k ...]`` the general cases with a transverse lock, GENERAL_LOCK,
+integrated about the lock axis by sphere_about_lock).  Deterministic (no randomness, no timing in the file).
 
 Model (docs/MODEL.md, "Three dimensions")
 -----------------------------------------
@@ -164,12 +165,17 @@ def inner(law, p, la2, lt2, gl=False, AB=None):
         extra += cuts(mp.mpf(0), pts[1] if len(pts) > 1 else mp.mpf(1), False, n)
     pts = sorted(set(pts + extra + [mp.mpf(1)]))
 
+    memo = {}  # the three quadratures below share their nodes
+
     def parts(c):
+        if c in memo:
+            return memo[c]
         g = A * c * c + B * (1 - c * c)  # |m|^2 - 1 without cancellation
         m = mp.sqrt(1 + g)
         e = g / (m + 1)
         t = law["T"](e, is_taut(c))
-        return law["U"](e), t / m ** p, m
+        memo[c] = (law["U"](e), t / m ** p, m)
+        return memo[c]
 
     W = quad(lambda c: parts(c)[0], pts, gl)
     Ja = quad(lambda c: parts(c)[1] * c * c, pts, gl)
@@ -449,6 +455,91 @@ def main():
         fh.write("\n")
 
 
+def sphere_about_lock(law, p, strains):
+    """[W, I_0, I_1, I_2, fb] for principal strains whose largest one is near the lock, integrated
+    about that stretch's axis (the kernel takes the axis of the odd sign, so its lock is
+    transverse and pinches its outer integral; here the pole sits in the inner integral near
+    c = 1 for every phi, where inner() cuts toward it).  The outer integrand is not smooth where
+    l_phi = 1 (the crossover cone appears): a breakpoint, with tanh-sinh on both sides."""
+    l2 = [(1 + mp.mpf(e)) ** 2 for e in strains]
+    ax = max(range(3), key=lambda i: l2[i])
+    b, c = [i for i in range(3) if i != ax]
+    cache = {}
+
+    def at(phi):
+        if phi not in cache:
+            lt2 = l2[b] * mp.cos(phi) ** 2 + l2[c] * mp.sin(phi) ** 2
+            cache[phi] = inner(law, p, l2[ax], lt2)
+        return cache[phi]
+
+    rng = [mp.mpf(0)]
+    Eb, Ec = l2[b] - 1, l2[c] - 1
+    if Eb * Ec < 0:
+        rng.append(mp.acos(mp.sqrt(-Ec / (Eb - Ec))))
+    rng.append(mp.pi / 2)
+    k = 2 / mp.pi
+    W = k * mp.quad(lambda f: at(f)[0], rng)
+    Ia = k * mp.quad(lambda f: at(f)[1], rng)
+    Ib = k * mp.quad(lambda f: at(f)[2] * mp.cos(f) ** 2, rng)
+    Ic = k * mp.quad(lambda f: at(f)[2] * mp.sin(f) ** 2, rng)
+    fb = k * mp.quad(lambda f: at(f)[3], rng)
+    I = [None] * 3
+    I[ax], I[b], I[c] = Ia, Ib, Ic
+    return [W] + I + [fb]
+
+
+# Three distinct principal strains, the largest near the lock and the kernel's axis the negative
+# one: its lock is transverse (the graded phi panels of kernel/sphere.rs).  (law, kernel, strains)
+GENERAL_LOCK = [
+    ("paper_0.05_0.3", "virial", (0.3 * (1 - 1e-3), 0.1, -0.2)),
+    ("paper_0.05_0.3", "virial", (0.3 * (1 - 1e-6), 0.05, -0.3)),
+    ("paper_0.05_0.3", "virial", (0.3 * (1 - 1e-9), 0.2, -0.1)),
+    ("paper_0.05_0.3", "virial", (0.29, 0.3 * (1 - 1e-6), -0.2)),
+    ("paper_0.05_0.3", "unit", (0.3 * (1 - 1e-6), 0.1, -0.2)),
+]
+
+
+def lock_case(k):
+    """Case k of GENERAL_LOCK as a JSON record.  The tension's 1 - e/eps* loses the digits of the
+    relative gap g = 1 - e_max/eps* (the reference forms it by subtraction), so the case runs at
+    dps 16 + ceil(-log10 g) and 20 + ceil(-log10 g), records the second and the agreeing digits
+    (asserted >= 14)."""
+    name, kernel, st = GENERAL_LOCK[k]
+    law = make(name)
+    p = 1 if kernel == "virial" else 2
+    lost = int(mp.ceil(-mp.log10(1 - mp.mpf(max(st)) / law["lock"])))
+    res = []
+    precisions = (16 + lost, 20 + lost)
+    for dps in precisions:
+        mp.mp.dps = dps
+        res.append(sphere_about_lock(law, p, st))
+    d = digits(res[0], res[1])
+    assert d >= 14, (name, st, d)
+    r, dps = res[1], precisions[1]
+    c = {"kind": "general", "kernel": kernel, "strains": [repr(x) for x in st],
+         "method": "about the lock axis, tanh-sinh in phi split at l_phi = 1", "dps": dps,
+         "energy": s(r[0]), "i": [s(x) for x in r[1:4]], "fb": s(r[4]), "digits": round(d, 1)}
+    c.update(law_json(name))
+    return c
+
+
+def only_lock(ks):
+    """``--only-lock [k ...]``: compute GENERAL_LOCK cases (all without k) and store them in the
+    file (re-read before writing, so parallel runs on distinct k do not overwrite each other)."""
+    for k in ks:
+        c = lock_case(k)
+        print(json.dumps(c), flush=True)
+        with open(OUT) as fh:
+            data = json.load(fh)
+        data["cases"] = [x for x in data["cases"]
+                         if not (x.get("method", "").startswith("about the lock")
+                                 and x["strains"] == c["strains"] and x["kernel"] == c["kernel"])]
+        data["cases"].append(c)
+        with open(OUT, "w") as fh:
+            json.dump(data, fh, indent=1)
+            fh.write("\n")
+
+
 def thin(law, stretches):
     """[W, I_0, I_1, I_2, fb] (virial) for principal stretches (l_0, l_1, l_2) with l_2 the smallest
     (a tiny one allowed: the inputs are stretches, not strains), about the axis 2.  Independent of
@@ -608,6 +699,8 @@ if __name__ == "__main__":
         only_general()
     elif sys.argv[1:2] == ["--only-stretches"]:
         only_stretches([int(k) for k in sys.argv[2:]] if sys.argv[2:] else None)
+    elif sys.argv[1:2] == ["--only-lock"]:
+        only_lock([int(k) for k in sys.argv[2:]] if sys.argv[2:] else range(len(GENERAL_LOCK)))
     elif sys.argv[1:2] == ["--merge"]:
         recs = []
         for fn in sys.argv[2:]:
