@@ -139,6 +139,12 @@ fn general_averages_match_reference() {
             worst.see(((r.i[k] - want[k]) / scale).abs(), || {
                 format!("i[{k}] {c}: {} vs {}", r.i[k], want[k])
             });
+            if c.get("method").is_some() {
+                // A transverse lock (the pole's component dominates): each component to itself.
+                worst.see(rel(r.i[k], want[k]), || {
+                    format!("i[{k}] itself {c}: {} vs {}", r.i[k], want[k])
+                });
+            }
         }
     }
     worst.check(STRESS_RTOL);

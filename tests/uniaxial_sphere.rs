@@ -204,26 +204,33 @@ fn thin_points_near_the_lock_match_reference() {
     let recs = data["records"].as_array().unwrap();
     assert!(recs.len() >= 4);
     let mut worst = (0.0f64, String::new());
+    let mut each = [0.0f64; 6];
     for c in recs {
         let law = law_of(c);
         let x = num(c, "value").unwrap();
         let p = solve_uniaxial_sphere(&law, Kernel::Virial, Stretch::Reduced(x))
             .unwrap_or_else(|e| panic!("{c}: {e}"));
         assert_eq!(p.strain, num(c, "e1").unwrap(), "the axial strain eps* X");
-        for (name, got, key) in [
+        for (q, (name, got, key)) in [
             ("lambda_x", p.lambda_x, "lambda_x"),
             ("ln_lambda_x", p.ln_lambda_x, "ln_lambda_x"),
             ("nu", p.nu, "nu"),
             ("sigma_zz", p.sigma_zz, "sigma_zz"),
             ("s3", p.s, "s3"),
             ("fb", p.fb, "fb"),
-        ] {
+        ]
+        .into_iter()
+        .enumerate()
+        {
             let err = rel(got, num(c, key).unwrap());
+            each[q] = each[q].max(err);
             if err > worst.0 || err.is_nan() {
                 worst = (err, format!("{name} {c}: {got}"));
             }
         }
     }
+    let each: Vec<String> = each.iter().map(|e| format!("{e:.1e}")).collect();
+    eprintln!("WORST per quantity (lambda_x, ln lambda_x, nu, sigma_zz, s3, fb): {each:?}");
     eprintln!("WORST {:e} {}", worst.0, worst.1);
     assert!(worst.0 < 1e-11, "{:e} {}", worst.0, worst.1);
 }
