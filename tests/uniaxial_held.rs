@@ -418,6 +418,89 @@ fn held_kernel_near_lock_matches_collapsed_reference() {
     eprintln!("WORST held kernel near the lock {worst:e}");
 }
 
+/// A stiff buckled branch (`eta >= 0.5`, `eps* = 0.3`): the collapse lies within `1e-4` of the
+/// lock, where the gap to the lock is the only precise measure. Against
+/// tools/ref_held_near_lock.py (records `collapse`: mpmath located at 15 digits, polished at 20
+/// and checked at 24, with the gap formed from its exact parts and a different variable and
+/// rule from the library's): the gap `eps* - e_c` to `3e-16` absolute (the root solver's
+/// tolerance, `4 eps` relative to the strain, is `2.7e-16`; a double strain near `0.3` has the
+/// spacing `5.6e-17`), `lz_c` to `1e-15`. A record without a root (its collapsed
+/// average still negative at the last double below the lock) must be `None` here too.
+#[test]
+fn near_lock_collapse_matches_reference() {
+    let data = load("held_near_lock.json");
+    let recs: Vec<_> = data["records"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["kind"] == "collapse")
+        .collect();
+    assert!(recs.len() >= 2, "{} collapse records", recs.len());
+    let mut worst = 0.0f64;
+    for r in recs {
+        let eta = num(r, "eta").unwrap();
+        let law = PaperLaw::new(eta, 0.3).unwrap();
+        let got = held_collapse(&law, Kernel::Virial).unwrap();
+        let Some(delta_ref) = num(r, "delta_c") else {
+            assert!(got.is_none(), "eta {eta}: {got:?}, the reference has none");
+            continue;
+        };
+        let got = got.unwrap_or_else(|| panic!("eta {eta}: no collapse"));
+        let delta = 0.3 - got.strain; // exact (Sterbenz)
+        let abs_err = (delta - delta_ref).abs();
+        eprintln!("eta {eta}: gap {delta:e}, reference {delta_ref:e}, error {abs_err:.2e}");
+        worst = worst.max(abs_err);
+        assert!(abs_err < 3e-16, "eta {eta}: gap {delta:e} vs {delta_ref:e}");
+        assert!(
+            rel(got.stretch, num(r, "lz_c").unwrap()) < 1e-15,
+            "eta {eta}"
+        );
+    }
+    eprintln!("WORST collapse gap error {worst:e}");
+}
+
+/// Held points beyond `X = 0.999`, below their collapse (`eta = 0.5`: `X_c = 1 - 1.45e-5`;
+/// `0.9`: `1 - 8.8e-9`), against tools/ref_held_near_lock.py (records `point`: the 3D average
+/// about the stretch axis, Gauss–Legendre in `phi`, tanh-sinh in `c` with geometric cuts toward
+/// the lock and its gap formed from exact parts; mpmath at 20 digits checked at 24): `lambda_x`,
+/// `nu`, `Sigma_zz`, `sigma_yy` and `fb` to 1e-12.
+#[test]
+fn near_lock_points_match_reference() {
+    let data = load("held_near_lock.json");
+    let recs: Vec<_> = data["records"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["kind"] == "point")
+        .collect();
+    assert!(recs.len() >= 2, "{} point records", recs.len());
+    let mut worst = (0.0f64, String::new());
+    for r in recs {
+        let law = PaperLaw::new(num(r, "eta").unwrap(), 0.3).unwrap();
+        let h = solve_held_sphere(&law, Kernel::Virial, Stretch::Reduced(num(r, "X").unwrap()))
+            .unwrap_or_else(|e| panic!("{r}: {e}"));
+        assert_eq!(
+            h.point.strain,
+            num(r, "e1").unwrap(),
+            "the axial strain eps* X"
+        );
+        for (name, got) in [
+            ("lambda_x", h.point.lambda_x),
+            ("nu", h.point.nu),
+            ("sigma_zz", h.point.sigma_zz),
+            ("sigma_yy", h.sigma_yy),
+            ("fb", h.point.fb),
+        ] {
+            let err = rel(got, num(r, name).unwrap());
+            if err > worst.0 || err.is_nan() {
+                worst = (err, format!("{name} {r}: {got}"));
+            }
+        }
+    }
+    eprintln!("WORST held near the lock {:e} {}", worst.0, worst.1);
+    assert!(worst.0 < 1e-12, "{:e} {}", worst.0, worst.1);
+}
+
 /// For a tiny `eta` the collapse comes at a tiny strain: the buckled fibers' collapsed stress,
 /// `eta (1/3 - pi/4)`, is balanced by the taut cone about the stretch axis, whose contribution
 /// grows like `(lz - 1)^(5/2)` (strain `lz - 1` times the cone's solid angle `(lz - 1)^(3/2)`),

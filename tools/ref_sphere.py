@@ -503,7 +503,8 @@ def lock_case(k):
     """Case k of GENERAL_LOCK as a JSON record.  The tension's 1 - e/eps* loses the digits of the
     relative gap g = 1 - e_max/eps* (the reference forms it by subtraction), so the case runs at
     dps 16 + ceil(-log10 g) and 20 + ceil(-log10 g), records the second and the agreeing digits
-    (asserted >= 14)."""
+    (asserted >= 14).  (The stored case 0 came from an earlier rule: dps 20 checked at 24, the
+    20-digit value recorded, 18.2 agreeing digits.)"""
     name, kernel, st = GENERAL_LOCK[k]
     law = make(name)
     p = 1 if kernel == "virial" else 2
