@@ -422,9 +422,9 @@ fn held_kernel_near_lock_matches_collapsed_reference() {
 /// lock, where the gap to the lock is the only precise measure. Against
 /// tools/ref_held_near_lock.py (records `collapse`: mpmath located at 15 digits, polished at 20
 /// and checked at 24, with the gap formed from its exact parts and a different variable and
-/// rule from the library's): the gap `eps* - e_c` to `3e-16` absolute (the root solver's
-/// tolerance, `4 eps` relative to the strain, is `2.7e-16`; a double strain near `0.3` has the
-/// spacing `5.6e-17`), `lz_c` to `1e-15`. A record without a root (its collapsed
+/// rule from the library's): the gap `eps* - e_c` to `1e-16` absolute, i.e. within two
+/// spacings (`5.6e-17`) of the doubles near `0.3` (measured: below one; with the root solver's
+/// default tolerance, `4 eps`, it was `2.1e-16` at `eta = 0.9`), `lz_c` to `1e-15`. A record without a root (its collapsed
 /// average still negative at the last double below the lock) must be `None` here too.
 #[test]
 fn near_lock_collapse_matches_reference() {
@@ -450,7 +450,7 @@ fn near_lock_collapse_matches_reference() {
         let abs_err = (delta - delta_ref).abs();
         eprintln!("eta {eta}: gap {delta:e}, reference {delta_ref:e}, error {abs_err:.2e}");
         worst = worst.max(abs_err);
-        assert!(abs_err < 3e-16, "eta {eta}: gap {delta:e} vs {delta_ref:e}");
+        assert!(abs_err < 1e-16, "eta {eta}: gap {delta:e} vs {delta_ref:e}");
         assert!(
             rel(got.stretch, num(r, "lz_c").unwrap()) < 1e-15,
             "eta {eta}"

@@ -535,9 +535,12 @@ pub fn held_collapse<L: FiberLaw>(
             hi = (e, v);
         }
     }
+    // To the last bits of the strain (`1 eps`, not the default `4 eps`): near a lock the gap
+    // `eps* - e_c` (`2.6e-9` at `eta = 0.9`) is the meaningful quantity, and the collapsed
+    // average, its gap formed exactly, is smooth there at the scale of one ulp of `e`.
     let tol = Tolerance {
         abs: 1e-300,
-        rel: 4.0 * f64::EPSILON,
+        rel: f64::EPSILON,
     };
     let e = newton_in_bracket(
         Ad(Collapsed { law }),
