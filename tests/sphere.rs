@@ -122,8 +122,9 @@ fn axisymmetric_averages_match_reference() {
 
 #[test]
 fn general_averages_match_reference() {
+    // Five ordinary cases, five with a transverse lock (tools/ref_sphere.py --only-lock).
     let cs = cases("general");
-    assert!(cs.len() >= 5);
+    assert!(cs.len() >= 10, "{} cases", cs.len());
     let mut worst = Worst(0.0, String::new());
     for c in &cs {
         let law = law_of(c);
@@ -141,7 +142,9 @@ fn general_averages_match_reference() {
             });
             if c.get("method").is_some() {
                 // A transverse lock (the pole's component dominates): each component to itself.
-                worst.see(rel(r.i[k], want[k]), || {
+                let err = rel(r.i[k], want[k]);
+                eprintln!("transverse lock {:?} i[{k}]: {err:.1e}", e);
+                worst.see(err, || {
                     format!("i[{k}] itself {c}: {} vs {}", r.i[k], want[k])
                 });
             }
