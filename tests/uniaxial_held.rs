@@ -435,7 +435,7 @@ fn near_lock_collapse_matches_reference() {
         .iter()
         .filter(|r| r["kind"] == "collapse")
         .collect();
-    assert!(recs.len() >= 2, "{} collapse records", recs.len());
+    assert!(recs.len() >= 3, "{} collapse records", recs.len());
     let mut worst = 0.0f64;
     for r in recs {
         let eta = num(r, "eta").unwrap();
