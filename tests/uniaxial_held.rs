@@ -424,8 +424,9 @@ fn held_kernel_near_lock_matches_collapsed_reference() {
 /// and checked at 24, with the gap formed from its exact parts and a different variable and
 /// rule from the library's): the gap `eps* - e_c` to `1e-16` absolute, i.e. within two
 /// spacings (`5.6e-17`) of the doubles near `0.3` (measured: below one; with the root solver's
-/// default tolerance, `4 eps`, it was `2.1e-16` at `eta = 0.9`), `lz_c` to `1e-15`. A record without a root (its collapsed
-/// average still negative at the last double below the lock) must be `None` here too.
+/// default tolerance, `4 eps`, it was `2.1e-16` at `eta = 0.9`), `lz_c` to `1e-15`. A record
+/// without a root (its collapsed average still negative at the last double below the lock)
+/// must be `None` here too.
 #[test]
 fn near_lock_collapse_matches_reference() {
     let data = load("held_near_lock.json");
@@ -459,8 +460,8 @@ fn near_lock_collapse_matches_reference() {
     eprintln!("WORST collapse gap error {worst:e}");
 }
 
-/// Held points beyond `X = 0.999`, below their collapse (`eta = 0.5`: `X_c = 1 - 1.45e-5`;
-/// `0.9`: `1 - 8.8e-9`), against tools/ref_held_near_lock.py (records `point`: the 3D average
+/// Held points from `X = 0.999` toward the lock, below their collapse (`eta = 0.9`:
+/// `X_c = 1 - 8.8e-9`), against tools/ref_held_near_lock.py (records `point`: the 3D average
 /// about the stretch axis, Gauss–Legendre in `phi`, tanh-sinh in `c` with geometric cuts toward
 /// the lock and its gap formed from exact parts; mpmath at 20 digits checked at 24): `lambda_x`,
 /// `nu`, `Sigma_zz`, `sigma_yy` and `fb` to 1e-12.

@@ -32,9 +32,11 @@ Held points near the lock: lx from I_x(lz, lx) = 0 with the 3D average about the
 (as tools/ref_uniaxial_held.py: outer phi by Gauss-Legendre, inner c by tanh-sinh), here with
 the lock gap formed as delta + (lz^2 - |m|^2)/(lz + |m|) and geometric cuts toward c = 1.
 
-The collapse located at mp.dps = 15, then polished at 20 and recomputed at 24; the collapsed average itself (records "ix0", the
-kernel's limit at a vanishing lx) at 24, recomputed at 30; the held points at 20, recomputed at 24;
-the agreeing digits recorded (asserted >= 14: the tests ask 1e-12).
+The collapse is located at mp.dps = 15, then polished at 20 and recomputed at 24 (the secant
+method from the located root); the collapsed average itself (records "ix0", the kernel's limit
+at a vanishing lx) at 24, recomputed at 30; the held points at 20, recomputed at 24; the
+agreeing digits recorded (asserted >= 14: the tests ask 1e-12).  Each evaluation is logged to
+stderr; one record takes 10-90 minutes on a 2-core machine.
 """
 import json
 import math

@@ -30,7 +30,6 @@ At mp.dps = 30, recomputed at 36 (a gap below 1e-12: 40 and 46); the agreeing di
 recorded (asserted >= 14).
 """
 import json
-import math
 import os
 import sys
 
@@ -161,5 +160,4 @@ def main():
 
 
 if __name__ == "__main__":
-    assert math.isfinite(ES)
     main()
