@@ -15,11 +15,32 @@ use fibernet::kernel::Kernel;
 use fibernet::kernel::general::stress_state;
 use fibernet::kernel::sphere::principal_both;
 use fibernet::problems::uniaxial_sphere::{
-    held_collapse, order_s3, order_s3_general, solve_held_sphere, sweep_held_sphere,
+    HeldPoint, held_collapse, order_s3, order_s3_general, solve_held_sphere, sweep_held_sphere,
 };
 use fibernet::{
     AnyLaw, Dim, FiberError, LinearLaw, Model, PaperLaw, SaenopyLaw, Stretch, SweepOptions,
 };
+
+/// Records in `worst` the largest relative error of the named quantities of `h` against the
+/// reference record `r` (a NaN counts as the worst).
+fn see_held(worst: &mut (f64, String), h: &HeldPoint, r: &serde_json::Value, names: &[&str]) {
+    let p = &h.point;
+    for &name in names {
+        let got = match name {
+            "lambda_x" => p.lambda_x,
+            "nu" => p.nu,
+            "sigma_zz" => p.sigma_zz,
+            "sigma_yy" => h.sigma_yy,
+            "fb" => p.fb,
+            "s3" => p.s,
+            other => panic!("quantity {other}"),
+        };
+        let err = rel(got, num(r, name).unwrap());
+        if err > worst.0 || err.is_nan() {
+            *worst = (err, format!("{name} {r}: {got}"));
+        }
+    }
+}
 
 #[test]
 fn points_match_reference() {
@@ -43,19 +64,12 @@ fn points_match_reference() {
         let h =
             solve_held_sphere(&law, Kernel::Virial, input).unwrap_or_else(|e| panic!("{c}: {e}"));
         let p = &h.point;
-        for (name, got) in [
-            ("lambda_x", p.lambda_x),
-            ("nu", p.nu),
-            ("sigma_zz", p.sigma_zz),
-            ("sigma_yy", h.sigma_yy),
-            ("fb", p.fb),
-            ("s3", p.s),
-        ] {
-            let err = rel(got, num(c, name).unwrap());
-            if err > worst.0 {
-                worst = (err, format!("{name} {c}: {got}"));
-            }
-        }
+        see_held(
+            &mut worst,
+            &h,
+            c,
+            &["lambda_x", "nu", "sigma_zz", "sigma_yy", "fb", "s3"],
+        );
         // The taut wedge about the held axis: fb = 1 - 2 alpha0/pi.
         assert!((p.fb - (1.0 - 2.0 * p.alpha0 / std::f64::consts::PI)).abs() < 1e-14);
     }
@@ -485,18 +499,12 @@ fn near_lock_points_match_reference() {
             num(r, "e1").unwrap(),
             "the axial strain eps* X"
         );
-        for (name, got) in [
-            ("lambda_x", h.point.lambda_x),
-            ("nu", h.point.nu),
-            ("sigma_zz", h.point.sigma_zz),
-            ("sigma_yy", h.sigma_yy),
-            ("fb", h.point.fb),
-        ] {
-            let err = rel(got, num(r, name).unwrap());
-            if err > worst.0 || err.is_nan() {
-                worst = (err, format!("{name} {r}: {got}"));
-            }
-        }
+        see_held(
+            &mut worst,
+            &h,
+            r,
+            &["lambda_x", "nu", "sigma_zz", "sigma_yy", "fb"],
+        );
     }
     eprintln!("WORST held near the lock {:e} {}", worst.0, worst.1);
     assert!(worst.0 < 1e-12, "{:e} {}", worst.0, worst.1);

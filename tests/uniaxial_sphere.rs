@@ -211,18 +211,18 @@ fn thin_points_near_the_lock_match_reference() {
         let p = solve_uniaxial_sphere(&law, Kernel::Virial, Stretch::Reduced(x))
             .unwrap_or_else(|e| panic!("{c}: {e}"));
         assert_eq!(p.strain, num(c, "e1").unwrap(), "the axial strain eps* X");
-        for (q, (name, got, key)) in [
-            ("lambda_x", p.lambda_x, "lambda_x"),
-            ("ln_lambda_x", p.ln_lambda_x, "ln_lambda_x"),
-            ("nu", p.nu, "nu"),
-            ("sigma_zz", p.sigma_zz, "sigma_zz"),
-            ("s3", p.s, "s3"),
-            ("fb", p.fb, "fb"),
+        for (q, (name, got)) in [
+            ("lambda_x", p.lambda_x),
+            ("ln_lambda_x", p.ln_lambda_x),
+            ("nu", p.nu),
+            ("sigma_zz", p.sigma_zz),
+            ("s3", p.s),
+            ("fb", p.fb),
         ]
         .into_iter()
         .enumerate()
         {
-            let err = rel(got, num(c, key).unwrap());
+            let err = rel(got, num(c, name).unwrap());
             each[q] = each[q].max(err);
             if err > worst.0 || err.is_nan() {
                 worst = (err, format!("{name} {c}: {got}"));
